@@ -173,6 +173,11 @@ impl EvolutionObserver<PassRecord> for RunWriter {
     ) -> Result<(), CliError> {
         self.pass_wall_s += record.wall_s;
         self.pass_sim_s += record.simulated_s_total;
+        // the update of every wheel (k, mean loss, coherent share, bound), before state.json
+        let dir = iteration_dir(&self.out, state.iteration);
+        let text =
+            serde_json::to_string_pretty(report).map_err(|e| CliError::compute(e.to_string()))?;
+        write_atomic(&dir.join("update.json"), text.as_bytes())?;
         self.write_iteration(state, Some(&record))?;
         self.rows.truncate(state.iteration);
         self.rows.push(self.evolution_row(state)?);

@@ -384,6 +384,14 @@ pub struct PassOptions {
     /// Tangential contact model: FASTSIM or FaStrip, on whichever patch the normal model
     /// gives. Default: FASTSIM (with Hertz; see the crate docs "Contact models").
     pub tangential_model: TangentialModel,
+    /// Half-width of the tread band around the nominal rolling circle whose wear changes the
+    /// wheel's out-of-roundness, m (> 0). Eq. 11's maximum over the strips is taken over the
+    /// strips whose lateral position on the wheel (contact point + strip offset) lies within
+    /// ±this of the rolling circle: wear at the flange root or on the flange (a leading
+    /// wheelset's contact on a rough track) does not change the radius where the polygon
+    /// lives. Default infinite (every strip, the seed's Eq. 11 as written); the scenario's
+    /// `evolution.tread_band_half_width_m` sets it.
+    pub tread_band_half_width_m: f64,
 }
 
 impl Default for PassOptions {
@@ -406,6 +414,7 @@ impl Default for PassOptions {
             rail_lateral_velocity_filter_hz: 100.0,
             normal_model: NormalModel::Hertz,
             tangential_model: TangentialModel::Fastsim,
+            tread_band_half_width_m: f64::INFINITY,
         }
     }
 }
@@ -442,6 +451,13 @@ impl PassOptions {
             0.0,
             1e5,
         )?;
+        if self.tread_band_half_width_m.is_nan() || self.tread_band_half_width_m <= 0.0 {
+            return Err(ParamError::new(
+                "tread_band_half_width_m",
+                self.tread_band_half_width_m,
+                "> 0 (m)",
+            ));
+        }
         Ok(())
     }
 
@@ -536,6 +552,12 @@ struct WheelContact {
     wear_depth_m: f64,
     wear_number_n: f64,
     rail_z_m: f64,
+    /// Lateral shift of the wheelset relative to the track centre line (m).
+    shift_m: f64,
+    /// Contact angle of the wheel's contact point (rad).
+    contact_angle_rad: f64,
+    /// Lateral position of the contact point on the wheel from the nominal rolling circle (m).
+    contact_y_m: f64,
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -549,10 +571,37 @@ enum Channel {
     Spin(usize, Side),
     WearNumber(usize, Side),
     RailDispZ(usize, Side),
+    ContactAngle(usize, Side),
+    ContactY(usize, Side),
+    LateralShift(usize),
     ModalCoord(usize, usize),
 }
 
 type ChannelCtor = fn(usize, Side) -> Channel;
+
+/// Eq. 11's per-pass depth restricted to the tread band: the largest depth of the strips
+/// whose lateral position on the wheel, `contact_y_m + y_strip·cos γ` (the patch's lateral
+/// axis lies in the contact plane), is within `half_width_m` of the nominal rolling circle.
+/// An infinite band gives the whole patch's maximum.
+fn tread_band_depth(
+    pw: &polywear_contact::wear::PatchWear,
+    fields: &polywear_contact::patch::ElementFields,
+    strip_depth_m: &[f64],
+    contact_y_m: f64,
+    cos_gamma: f64,
+    half_width_m: f64,
+) -> f64 {
+    if half_width_m.is_infinite() {
+        return pw.depth_per_pass_m;
+    }
+    fields
+        .row_y_m
+        .iter()
+        .zip(strip_depth_m)
+        .filter(|(y, _)| (contact_y_m + *y * cos_gamma).abs() <= half_width_m)
+        .map(|(_, d)| *d)
+        .fold(0.0, f64::max)
+}
 
 /// The coupled vehicle–track system.
 pub struct CoupledSystem {
@@ -571,6 +620,8 @@ pub struct CoupledSystem {
     f_ext: Vec<f64>,
     loads: Vec<RailLoad>,
     contacts: Vec<WheelContact>,
+    /// Per-strip wear depth of the last patch (scratch), m.
+    strip_depth_m: Vec<f64>,
     channel_list: Vec<Channel>,
     channel_names: Vec<String>,
     channel_values: Vec<f64>,
@@ -638,6 +689,7 @@ impl CoupledSystem {
             f_ext: vec![0.0; vehicle.n_dof],
             loads: Vec::with_capacity(2 * n_w),
             contacts: vec![WheelContact::default(); 2 * n_w],
+            strip_depth_m: Vec::with_capacity(64),
             vehicle,
             track,
             geometry,
@@ -705,6 +757,7 @@ impl CoupledSystem {
         for w in 0..self.vehicle.wheelsets.len() {
             let n = w + 1;
             v.push(format!("wheelset_accel_z_{n}"));
+            v.push(format!("lateral_shift_{n}"));
             for side in Side::BOTH {
                 let c = side.letter();
                 for q in [
@@ -716,6 +769,8 @@ impl CoupledSystem {
                     "spin",
                     "wear_number",
                     "rail_disp_z",
+                    "contact_angle",
+                    "contact_y",
                 ] {
                     v.push(format!("{q}_{n}{c}"));
                 }
@@ -768,8 +823,13 @@ impl CoupledSystem {
                     Some((w, None)) => Channel::WheelsetAccelZ(w),
                     _ => return Err(bad()),
                 }
+            } else if let Some(rest) = name.strip_prefix("lateral_shift_") {
+                match parse_ws(rest) {
+                    Some((w, None)) => Channel::LateralShift(w),
+                    _ => return Err(bad()),
+                }
             } else {
-                let table: [(&str, ChannelCtor); 8] = [
+                let table: [(&str, ChannelCtor); 10] = [
                     ("axlebox_accel_z_", Channel::AxleboxAccelZ),
                     ("normal_force_", Channel::NormalForce),
                     ("lateral_force_", Channel::LateralForce),
@@ -778,6 +838,8 @@ impl CoupledSystem {
                     ("spin_", Channel::Spin),
                     ("wear_number_", Channel::WearNumber),
                     ("rail_disp_z_", Channel::RailDispZ),
+                    ("contact_angle_", Channel::ContactAngle),
+                    ("contact_y_", Channel::ContactY),
                 ];
                 let mut found = None;
                 for (p, f) in table {
@@ -1036,9 +1098,17 @@ impl CoupledSystem {
                                 [xi, eta, phi],
                                 &self.options.wear_law,
                                 STEEL_DENSITY_KG_M3,
-                                None,
+                                Some(&mut self.strip_depth_m),
                             );
-                            wear_depth = f64::max(wear_depth, pw.depth_per_pass_m);
+                            let d = tread_band_depth(
+                                &pw,
+                                fields,
+                                &self.strip_depth_m,
+                                cp.wheel_lateral_offset_m,
+                                cgam,
+                                self.options.tread_band_half_width_m,
+                            );
+                            wear_depth = f64::max(wear_depth, d);
                             wear_number += pw.wear_number_n;
                         }
                     }
@@ -1088,9 +1158,16 @@ impl CoupledSystem {
                             [xi, eta, phi],
                             &self.options.wear_law,
                             STEEL_DENSITY_KG_M3,
-                            None,
+                            Some(&mut self.strip_depth_m),
                         );
-                        wear_depth = pw.depth_per_pass_m;
+                        wear_depth = tread_band_depth(
+                            &pw,
+                            fields,
+                            &self.strip_depth_m,
+                            cp.wheel_lateral_offset_m,
+                            cgam,
+                            self.options.tread_band_half_width_m,
+                        );
                         wear_number = pw.wear_number_n;
                     }
                 }
@@ -1122,6 +1199,9 @@ impl CoupledSystem {
                     wear_depth_m: wear_depth,
                     wear_number_n: wear_number,
                     rail_z_m: rp[i].z_m,
+                    shift_m: shift,
+                    contact_angle_rad: cp.contact_angle_rad,
+                    contact_y_m: cp.wheel_lateral_offset_m,
                 };
             }
         }
@@ -1153,6 +1233,9 @@ impl CoupledSystem {
                 Channel::Spin(w, s) => c(w, s).creepage[2],
                 Channel::WearNumber(w, s) => c(w, s).wear_number_n,
                 Channel::RailDispZ(w, s) => c(w, s).rail_z_m,
+                Channel::ContactAngle(w, s) => c(w, s).contact_angle_rad,
+                Channel::ContactY(w, s) => c(w, s).contact_y_m,
+                Channel::LateralShift(w) => c(w, Side::Left).shift_m,
                 Channel::ModalCoord(w, k) => x[self.vehicle.wheelsets[w].modes[k].dof],
             };
         }
@@ -1457,6 +1540,46 @@ mod tests {
     use super::*;
     use polywear_track::{TrackError, TrackFrequencies, TrackParams};
     use polywear_vehicle::{LocomotiveParams, ModalSet, Mode, WheelsetParams};
+
+    /// The tread band's selection of strips on a FASTSIM solution (Hertz 6 × 5 mm, 15 strips,
+    /// creepages that slide part of the patch): an infinite band gives the whole patch's Eq. 11
+    /// maximum; a band that covers the patch (contact at the rolling circle, ±10 mm) the
+    /// same; a band of ±0.4 mm (less than one 0.67 mm strip) only the middle strip; a contact
+    /// at the flange root (28 mm away) nothing. Selection is exact (no tolerance needed: the
+    /// values are copies of the strips').
+    #[test]
+    fn tread_band_selects_strips_on_the_wheel() {
+        let mut patch = StripPatch::default();
+        patch.set_hertz(6e-3, 5e-3, 1.2e5, 15);
+        let mut fs = Fastsim::new(TangentialOptions::default());
+        let input = TangentialInput {
+            creepage: [1e-3, 2e-3, 0.05],
+            friction: 0.55,
+            shear_modulus_pa: 8.0e10,
+            poisson_ratio: 0.28,
+        };
+        fs.solve(&patch, &input).unwrap();
+        let fields = fs.fields();
+        let mut strips = Vec::new();
+        let pw = patch_wear(
+            fields,
+            input.creepage,
+            &WearLaw::default(),
+            STEEL_DENSITY_KG_M3,
+            Some(&mut strips),
+        );
+        assert!(pw.depth_per_pass_m > 0.0);
+        let all = tread_band_depth(&pw, fields, &strips, 0.0, 1.0, f64::INFINITY);
+        assert_eq!(all, pw.depth_per_pass_m);
+        let covered = tread_band_depth(&pw, fields, &strips, 0.0, 1.0, 0.01);
+        assert_eq!(covered, pw.depth_per_pass_m);
+        let mid = fields.n_rows() / 2;
+        let middle = tread_band_depth(&pw, fields, &strips, 0.0, 1.0, 4e-4);
+        assert_eq!(middle, strips[mid]);
+        assert!(middle < pw.depth_per_pass_m || pw.max_strip == mid);
+        let flange = tread_band_depth(&pw, fields, &strips, -0.028, 0.9, 0.01);
+        assert_eq!(flange, 0.0);
+    }
 
     /// A rigid track at rest (zero DOFs): rail motion zero everywhere.
     struct RigidTrack;

@@ -4,7 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::EvolutionError;
 use crate::polygon::WheelPolygon;
-use crate::update::{apply_update, EvolutionParams, UpdateReport};
+use crate::update::{apply_update_paired, EvolutionParams, UpdateReport};
 use crate::wear::WearAccumulator;
 
 /// What one dynamics pass returns.
@@ -13,6 +13,10 @@ pub struct PassOutcome<R = ()> {
     /// Accumulated wear per wheel (same order and grids as the polygons passed in), recorded
     /// over the pass after settling.
     pub wear: Vec<WearAccumulator>,
+    /// The same pass on round wheels (same track, same wheel phases), when the pass was paired
+    /// ([`EvolutionParams::paired_round_pass`]): the reference whose wear is not locked to the
+    /// out-of-roundness. `None`: the wear is used as it is.
+    pub reference_wear: Option<Vec<WearAccumulator>>,
     /// Distance the vehicle travelled while the wear was recorded, m (the denominator of k).
     pub simulated_distance_m: f64,
     /// Simulated time of the whole pass (settling included), s.
@@ -220,10 +224,28 @@ where
                 )));
             }
         }
+        if let Some(refs) = &outcome.reference_wear {
+            if refs.len() != outcome.wear.len() {
+                return Err(invalid(format!(
+                    "{} reference wear accumulators for {} wheels",
+                    refs.len(),
+                    outcome.wear.len()
+                )));
+            }
+            if let Some((w, _)) = refs.iter().enumerate().find(|(_, a)| {
+                a.rejected_steps() > 0 || a.depth_m().iter().any(|v| !v.is_finite() || *v < 0.0)
+            }) {
+                return Err(invalid(format!(
+                    "wheel {}: the round-wheel reference pass has non-finite or negative wear",
+                    crate::wheel_name(w)
+                )));
+            }
+        }
         let k = params.mileage_per_iteration_m() / d;
         let mut wheels = Vec::with_capacity(state.polygons.len());
         for (w, (poly, acc)) in state.polygons.iter_mut().zip(&outcome.wear).enumerate() {
-            let r = apply_update(poly, acc, k, params, &mut scratch)
+            let reference = outcome.reference_wear.as_ref().map(|r| &r[w]);
+            let r = apply_update_paired(poly, acc, reference, k, params, &mut scratch)
                 .map_err(|e| invalid(format!("wheel {}: {e}", crate::wheel_name(w))))?;
             state.mean_radius_loss_m[w] += r.mean_radius_loss_m;
             wheels.push(r);
@@ -293,6 +315,7 @@ mod tests {
             }
             Ok(PassOutcome {
                 wear,
+                reference_wear: None,
                 simulated_distance_m: self.revs as f64 * C,
                 simulated_time_s: 1.0,
                 record: iteration,
@@ -491,6 +514,7 @@ mod tests {
                 acc.add(0.0, 0.01, f64::NAN);
                 Ok(PassOutcome {
                     wear: vec![acc],
+                    reference_wear: None,
                     simulated_distance_m: 1.0,
                     simulated_time_s: 0.1,
                     record: (),

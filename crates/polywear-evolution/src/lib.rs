@@ -43,6 +43,7 @@
 //! ```
 #![warn(missing_docs)]
 
+pub mod coherence;
 mod error;
 mod evolution;
 mod file;
@@ -53,6 +54,7 @@ mod spline;
 mod update;
 mod wear;
 
+pub use coherence::{CoherenceSplit, RevolutionSamples};
 pub use error::{EvolutionError, PolygonError, PolygonFileError, WheelBuildError};
 pub use evolution::{
     run_evolution, EvolutionObserver, EvolutionState, IterationReport, NoObserver, PassOutcome,
@@ -71,5 +73,8 @@ pub use spectrum::{
     level_db, measured_spectrum, spectrum, spectrum_csv, summarize, HarmonicAnalyser,
     PolygonSummary, Spectrum, DEFAULT_DOMINANT_MIN_ORDER, LEVEL_FLOOR_DB,
 };
-pub use update::{apply_update, moving_average, smoothing_bins, EvolutionParams, UpdateReport};
+pub use update::{
+    apply_update, apply_update_paired, moving_average, smoothing_bins, EvolutionParams,
+    UpdateReport,
+};
 pub use wear::WearAccumulator;

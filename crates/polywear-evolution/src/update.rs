@@ -38,6 +38,27 @@ pub struct EvolutionParams {
     pub max_change_per_iteration_um: f64,
     /// Relative part of the bound (× the current peak-to-peak), default 0.5, 0 ..= 100.
     pub max_change_relative: f64,
+    /// Threshold T, in standard errors, that separates the wear recurring every revolution
+    /// (scaled by k) from the revolution-to-revolution scatter (scaled by √k: its sum over the
+    /// mileage's revolutions grows like a random walk), default 1.5, 0 ..= 10. 0 scales all
+    /// of the pass's wear by k (the seed's Eq. 10 as written). T = 1.5 keeps an order whose
+    /// per-pass mean is 2 standard errors with gain 0.44 and leaks 4 % of a pure-noise order's
+    /// energy; T = 3 leaks 2·10⁻⁵ but needs passes of ≥ 40 revolutions for the flat-locked
+    /// orders (≈ 1.5 standard errors on a 10-revolution pass of the default scenario) to pass.
+    /// See [`crate::coherence`].
+    pub coherence_threshold: f64,
+    /// Half-width of the tread band around the nominal rolling circle whose wear changes the
+    /// out-of-roundness, m (default 0.01 (trust tag D): the band the tread contact covers in
+    /// normal running, ±5–10 mm on S1002/60E1), 0.001 ..= 1; 1 takes every strip of the patch
+    /// (the seed's Eq. 11 as written). Eq. 11's maximum over the strips is taken over the
+    /// strips inside the band, so that flange-root and flange contacts (a leading wheelset on
+    /// a rough track) wear the flange, not the rolling circle where the polygon is measured.
+    pub tread_band_half_width_m: f64,
+    /// Run every wear pass twice, on the current wheels and on round wheels over the same track
+    /// with the same wheel phases, and take the wear locked to the out-of-roundness as the
+    /// difference (default true; doubles the cost of a pass). See [`apply_update_paired`].
+    /// false: the pass's wear as it is (the seed's procedure).
+    pub paired_round_pass: bool,
 }
 
 impl Default for EvolutionParams {
@@ -50,6 +71,9 @@ impl Default for EvolutionParams {
             smoothing_window_m: 0.013,
             max_change_per_iteration_um: 10.0,
             max_change_relative: 0.5,
+            coherence_threshold: 1.5,
+            tread_band_half_width_m: 0.01,
+            paired_round_pass: true,
         }
     }
 }
@@ -87,6 +111,13 @@ impl EvolutionParams {
             1e4,
         )?;
         check_range("max_change_relative", self.max_change_relative, 0.0, 100.0)?;
+        check_range("coherence_threshold", self.coherence_threshold, 0.0, 10.0)?;
+        check_range(
+            "tread_band_half_width_m",
+            self.tread_band_half_width_m,
+            0.001,
+            1.0,
+        )?;
         Ok(())
     }
 
@@ -149,16 +180,47 @@ pub struct UpdateReport {
     pub bound_factor: f64,
     /// Moving-average window used, m (bins × Δs).
     pub smoothing_window_m: f64,
+    /// Complete revolutions whose scatter was measured (0: no split, everything scaled by k).
+    #[serde(default)]
+    pub revolution_samples: u32,
+    /// rms of the coherent zero-mean wear / rms of the whole zero-mean wear of the pass
+    /// (1 = all of it recurs every revolution; 0 = all of it scatters).
+    #[serde(default = "one")]
+    pub coherent_fraction: f64,
+}
+
+fn one() -> f64 {
+    1.0
 }
 
 /// Apply Eq. 10 to one wheel: `r ← r − k·Υ[W]`, split into the mean (returned as
-/// `mean_radius_loss_m`, not applied) and the zero-mean rest (applied, bounded).
+/// `mean_radius_loss_m`, not applied) and the zero-mean rest (applied, bounded); with
+/// `params.coherence_threshold > 0` the revolution-to-revolution scatter is scaled by √k
+/// instead of k ([`crate::coherence`]). Same as [`apply_update_paired`] without a reference.
 ///
 /// `scratch` is resized to the grid size. Errors: wear grid not the polygon's, non-finite or
 /// non-positive `k`.
 pub fn apply_update(
     polygon: &mut WheelPolygon,
     wear: &WearAccumulator,
+    k: f64,
+    params: &EvolutionParams,
+    scratch: &mut Vec<f64>,
+) -> Result<UpdateReport, PolygonError> {
+    apply_update_paired(polygon, wear, None, k, params, scratch)
+}
+
+/// Eq. 10 with a paired reference pass: `reference` is the wear of the same pass (same track,
+/// same wheel phases) on round wheels. The wear locked to the out-of-roundness is the
+/// difference `D = W − W₀` (the track-driven wear common to both cancels, "common random
+/// numbers"); its coherent part (the scatter of D from revolution to revolution removed as in
+/// [`crate::coherence`]) is scaled by k, while the zero-mean part of W₀ (track-driven, at a
+/// random phase to the wheel in service) and D's scatter are scaled by √k. The mean radius
+/// loss is k × the mean of W. Without a reference, D = W.
+pub fn apply_update_paired(
+    polygon: &mut WheelPolygon,
+    wear: &WearAccumulator,
+    reference: Option<&WearAccumulator>,
     k: f64,
     params: &EvolutionParams,
     scratch: &mut Vec<f64>,
@@ -170,13 +232,68 @@ pub fn apply_update(
             found: wear.n_bins(),
         });
     }
+    if let Some(r) = reference {
+        if r.n_bins() != n {
+            return Err(PolygonError::GridMismatch {
+                expected: n,
+                found: r.n_bins(),
+            });
+        }
+    }
     let m = smoothing_bins(params.smoothing_window_m, polygon.bin_width_m());
-    scratch.resize(2 * n, 0.0);
-    let (change, next) = scratch.split_at_mut(n);
-    moving_average(wear.depth_m(), m, change);
+    scratch.resize(3 * n, 0.0);
+    let (change, rest) = scratch.split_at_mut(n);
+    let (next, random) = rest.split_at_mut(n);
+    // D = W − W₀ (or W), its per-revolution samples, and the track-driven zero-mean W₀ part
+    let (locked, samples, mut track_random): (Vec<f64>, _, Vec<f64>) = match reference {
+        Some(r) => {
+            let d: Vec<f64> = wear
+                .depth_m()
+                .iter()
+                .zip(r.depth_m())
+                .map(|(a, b)| a - b)
+                .collect();
+            let samples = wear
+                .revolution_samples()
+                .difference(&r.revolution_samples());
+            let mean0 = r.depth_m().iter().sum::<f64>() / n as f64;
+            let mut d = d;
+            d.iter_mut().for_each(|v| *v += mean0);
+            let rand0 = r.depth_m().iter().map(|v| v - mean0).collect();
+            (d, samples, rand0)
+        }
+        None => (
+            wear.depth_m().to_vec(),
+            Some(wear.revolution_samples()),
+            vec![0.0; n],
+        ),
+    };
+    // coherent part × k, revolution-to-revolution scatter × √k (crate::coherence)
+    let split = match samples {
+        Some(sm) if params.coherence_threshold > 0.0 => {
+            sm.split(&locked, wear.revolutions(), params.coherence_threshold)
+        }
+        _ => None,
+    };
+    let (samples, coherent_fraction) = match &split {
+        Some(sp) => {
+            moving_average(&sp.coherent_m, m, change);
+            track_random
+                .iter_mut()
+                .zip(&sp.random_m)
+                .for_each(|(t, r)| *t += r);
+            (sp.revolutions, sp.coherent_fraction)
+        }
+        None => {
+            moving_average(&locked, m, change);
+            (0, 1.0)
+        }
+    };
+    moving_average(&track_random, m, random);
+    let k_random = k.sqrt();
     let mut mean = 0.0;
-    for c in change.iter_mut() {
-        *c *= k;
+    for (c, r) in change.iter_mut().zip(random.iter()) {
+        *c = k * *c + k_random * r;
         mean += *c;
     }
     mean /= n as f64;
@@ -205,6 +322,8 @@ pub fn apply_update(
         bound_binding: binding,
         bound_factor: factor,
         smoothing_window_m: m as f64 * polygon.bin_width_m(),
+        revolution_samples: samples,
+        coherent_fraction,
     })
 }
 
@@ -286,6 +405,55 @@ mod tests {
         // the zero-mean change raises the untouched points by the mean loss (kept apart)
         assert!((far - r.mean_radius_loss_m).abs() < 1e-12 * r.mean_radius_loss_m.abs() + 1e-24);
         assert!(p.radius_deviation_m(1.0005) < far);
+    }
+
+    /// The paired update by hand: W₀ (round-wheel reference) = uniform 2e-9 plus an order-3
+    /// track-driven pattern 5e-10·cos 3θ; W = W₀ + 1e-10·cos 20θ (locked to the wheel). With
+    /// no smoothing and no bound, the change of the out-of-roundness must be
+    /// −(k·1e-10·cos 20θ + √k·5e-10·cos 3θ) and the mean loss k·2e-9: exact up to round-off
+    /// (the wear is added bin by bin, 1e-12 relative to the largest term). Without the
+    /// reference the order-3 pattern would be scaled by k, 224× more at k = 5e4: the test
+    /// tells the two apart by far.
+    #[test]
+    fn paired_update_scales_locked_by_k_and_track_by_sqrt_k() {
+        let (c, n) = (3.927, 512);
+        let dsb = c / n as f64;
+        let k: f64 = 5e4;
+        let th = |i: usize| 2.0 * PI * i as f64 / n as f64;
+        let mut w = WearAccumulator::new(n, c);
+        let mut w0 = WearAccumulator::new(n, c);
+        for i in 0..n {
+            let base = 2e-9 + 5e-10 * (3.0 * th(i)).cos();
+            w0.add(i as f64 * dsb - 0.5 * dsb, dsb, base);
+            w.add(
+                i as f64 * dsb - 0.5 * dsb,
+                dsb,
+                base + 1e-10 * (20.0 * th(i)).cos(),
+            );
+        }
+        let params = EvolutionParams {
+            smoothing_window_m: 0.0,
+            max_change_per_iteration_um: 1e4,
+            ..Default::default()
+        };
+        let mut p = WheelPolygon::round(c, n).unwrap();
+        let r = apply_update_paired(&mut p, &w, Some(&w0), k, &params, &mut Vec::new()).unwrap();
+        assert!(!r.bound_binding);
+        assert!((r.mean_radius_loss_m / (k * 2e-9) - 1.0).abs() < 1e-12);
+        let scale = k * 1e-10;
+        for (i, z) in p.samples_m().iter().enumerate() {
+            let expect =
+                -(k * 1e-10 * (20.0 * th(i)).cos() + k.sqrt() * 5e-10 * (3.0 * th(i)).cos());
+            assert!(
+                (z - expect).abs() < 1e-12 * scale,
+                "bin {i}: {z} vs {expect}"
+            );
+        }
+        // identical passes: only the track-driven part, at √k
+        let mut p2 = WheelPolygon::round(c, n).unwrap();
+        apply_update_paired(&mut p2, &w0, Some(&w0), k, &params, &mut Vec::new()).unwrap();
+        let amp = p2.peak_to_peak_m() / 2.0;
+        assert!((amp / (k.sqrt() * 5e-10) - 1.0).abs() < 1e-9, "{amp}");
     }
 
     /// A bound that binds scales the change as a whole and says so.

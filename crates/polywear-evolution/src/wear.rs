@@ -2,6 +2,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::coherence::RevolutionSamples;
+
 /// Wear depth accumulated on the circumferential bins of one wheel during a pass.
 ///
 /// Bin `i` is centred on the polygon's grid point `s_i = i·Δs` and covers
@@ -11,23 +13,41 @@ use serde::{Deserialize, Serialize};
 /// wear, maximised over the lateral strips, m) is added to every bin the segment overlaps,
 /// weighted by the exact overlap over the bin width. Over whole revolutions at constant W,
 /// every bin therefore receives W per revolution.
+///
+/// Each complete revolution (a circumference rolled, counted from the start of the pass) is
+/// also kept as a sample for [`revolution_samples`](Self::revolution_samples): the
+/// scatter of the wear from one revolution to the next, which separates the wear locked to the
+/// wheel from the track-driven rest ([`crate::coherence`]).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct WearAccumulator {
     circumference_m: f64,
     depth_m: Vec<f64>,
     rolled_m: f64,
     rejected_steps: u64,
+    #[serde(default)]
+    revolutions: RevolutionSamples,
+    #[serde(default)]
+    current_revolution_m: Vec<f64>,
+    #[serde(default)]
+    current_revolution_index: u64,
+    #[serde(default)]
+    current_revolution_rolled_m: f64,
 }
 
 impl WearAccumulator {
     /// Empty accumulator for `n_bins` bins (the polygon's grid size) on a wheel of
     /// circumference `circumference_m`.
     pub fn new(n_bins: usize, circumference_m: f64) -> Self {
+        let n = n_bins.max(1);
         WearAccumulator {
             circumference_m,
-            depth_m: vec![0.0; n_bins.max(1)],
+            depth_m: vec![0.0; n],
             rolled_m: 0.0,
             rejected_steps: 0,
+            revolutions: RevolutionSamples::new(n),
+            current_revolution_m: vec![0.0; n],
+            current_revolution_index: 0,
+            current_revolution_rolled_m: 0.0,
         }
     }
 
@@ -41,6 +61,31 @@ impl WearAccumulator {
         self.depth_m.iter_mut().for_each(|d| *d = 0.0);
         self.rolled_m = 0.0;
         self.rejected_steps = 0;
+        self.revolutions = RevolutionSamples::new(self.depth_m.len());
+        self.current_revolution_m.iter_mut().for_each(|d| *d = 0.0);
+        self.current_revolution_index = 0;
+        self.current_revolution_rolled_m = 0.0;
+    }
+
+    /// A revolution counts as complete when at least this share of a circumference was rolled.
+    const COMPLETE_SHARE: f64 = 0.99;
+
+    fn close_revolution(&mut self) {
+        if self.current_revolution_rolled_m >= Self::COMPLETE_SHARE * self.circumference_m {
+            self.revolutions.push_revolution(&self.current_revolution_m);
+        }
+        self.current_revolution_m.iter_mut().for_each(|d| *d = 0.0);
+        self.current_revolution_rolled_m = 0.0;
+    }
+
+    /// The per-revolution samples of the pass so far (the last revolution included when
+    /// complete).
+    pub fn revolution_samples(&self) -> RevolutionSamples {
+        let mut st = self.revolutions.clone();
+        if self.current_revolution_rolled_m >= Self::COMPLETE_SHARE * self.circumference_m {
+            st.push_revolution(&self.current_revolution_m);
+        }
+        st
     }
 
     /// Add one time step: the contact moves from arc coordinate `s_m` over `ds_m` on the wheel
@@ -56,36 +101,50 @@ impl WearAccumulator {
             self.rejected_steps += 1;
             return;
         }
-        self.rolled_m += ds_m.abs();
-        if ds_m == 0.0 || depth_per_pass_m == 0.0 {
-            return;
+        if self.current_revolution_m.len() != self.depth_m.len() {
+            // deserialised from an older file without the revolution samples
+            self.current_revolution_m = vec![0.0; self.depth_m.len()];
+            self.revolutions = RevolutionSamples::new(self.depth_m.len());
         }
-        let n = self.depth_m.len();
-        let nf = n as f64;
-        let inv = nf / self.circumference_m;
-        // position in bin units, bin i covering [i, i+1)
+        let c = self.circumference_m;
+        let len = ds_m.abs();
         let start = if ds_m > 0.0 { s_m } else { s_m + ds_m };
-        let mut u = start * inv + 0.5;
-        if !(0.0..nf).contains(&u) {
-            u = u.rem_euclid(nf);
+        // revolution samples: the share of the step before the end of the current revolution
+        // goes to it, the rest to the next (a step is far shorter than a circumference)
+        let end_of_rev = (self.current_revolution_index + 1) as f64 * c;
+        let before = self.rolled_m;
+        self.rolled_m += len;
+        if self.rolled_m >= end_of_rev {
+            let first = (end_of_rev - before).clamp(0.0, len);
+            spread(
+                &mut self.current_revolution_m,
+                c,
+                start,
+                first,
+                depth_per_pass_m,
+            );
+            self.current_revolution_rolled_m += first;
+            self.close_revolution();
+            self.current_revolution_index += 1;
+            spread(
+                &mut self.current_revolution_m,
+                c,
+                start + first,
+                len - first,
+                depth_per_pass_m,
+            );
+            self.current_revolution_rolled_m += len - first;
+        } else {
+            spread(
+                &mut self.current_revolution_m,
+                c,
+                start,
+                len,
+                depth_per_pass_m,
+            );
+            self.current_revolution_rolled_m += len;
         }
-        let mut i = u as usize; // u ≥ 0: truncation = floor
-        if i >= n {
-            i = 0;
-            u = 0.0;
-        }
-        let mut frac = u - i as f64; // position inside bin i
-        let mut remaining = ds_m.abs() * inv;
-        while remaining > 0.0 {
-            let take = (1.0 - frac).min(remaining);
-            self.depth_m[i] += depth_per_pass_m * take;
-            remaining -= take;
-            frac = 0.0;
-            i += 1;
-            if i == n {
-                i = 0;
-            }
-        }
+        spread(&mut self.depth_m, c, start, len, depth_per_pass_m);
     }
 
     /// Accumulated depth per bin, m (the sum over the pass of W × overlap/Δs).
@@ -116,6 +175,41 @@ impl WearAccumulator {
     /// Steps refused because of a non-finite input or a negative depth.
     pub fn rejected_steps(&self) -> u64 {
         self.rejected_steps
+    }
+}
+
+/// Add `depth` × (overlap / bin width) to every bin of `bins` (bin i centred on i·Δs) that
+/// the segment `[start_m, start_m + len_m)` of a wheel of circumference `c` overlaps. No
+/// allocation.
+#[inline]
+fn spread(bins: &mut [f64], c: f64, start_m: f64, len_m: f64, depth: f64) {
+    if len_m == 0.0 || depth == 0.0 {
+        return;
+    }
+    let n = bins.len();
+    let nf = n as f64;
+    let inv = nf / c;
+    // position in bin units, bin i covering [i, i+1)
+    let mut u = start_m * inv + 0.5;
+    if !(0.0..nf).contains(&u) {
+        u = u.rem_euclid(nf);
+    }
+    let mut i = u as usize; // u ≥ 0: truncation = floor
+    if i >= n {
+        i = 0;
+        u = 0.0;
+    }
+    let mut frac = u - i as f64; // position inside bin i
+    let mut remaining = len_m * inv;
+    while remaining > 0.0 {
+        let take = (1.0 - frac).min(remaining);
+        bins[i] += depth * take;
+        remaining -= take;
+        frac = 0.0;
+        i += 1;
+        if i == n {
+            i = 0;
+        }
     }
 }
 

@@ -181,6 +181,11 @@ pub fn pass_options(sc: &Scenario, channels: Vec<String>) -> PassOptions {
         normal_model: sc.contact.normal_model,
         tangential_model: sc.contact.tangential_model,
         circumference_m: sc.wheelset.circumference_m,
+        tread_band_half_width_m: if sc.evolution.tread_band_half_width_m >= 1.0 {
+            f64::INFINITY
+        } else {
+            sc.evolution.tread_band_half_width_m
+        },
         ..PassOptions::default()
     }
 }
@@ -363,6 +368,8 @@ pub struct WearRun {
     track: polywear_track::TrackParams,
     track_lengths_m: Vec<f64>,
     vary_track: bool,
+    /// Pair every pass with the same pass on round wheels (evolution.paired_round_pass).
+    paired: bool,
 }
 
 impl std::fmt::Debug for WearRun {
@@ -402,22 +409,46 @@ impl WearPass for WearRun {
             c,
             self.randomise_phase,
         );
+        let round: Vec<WheelPolygon> = if self.paired {
+            polygons
+                .iter()
+                .map(|p| WheelPolygon::round(p.circumference_m(), p.n_points()))
+                .collect::<Result<_, _>>()
+                .map_err(|e| RunError::Compute(e.to_string()))?
+        } else {
+            Vec::new()
+        };
         if self.systems.len() == 1 {
-            let (wear, distance, record) =
+            let (wear, distance, mut record) =
                 one_pass(&mut self.systems[0].2, polygons, &offsets, self.settle_s[0])?;
             if distance.is_nan() || distance <= 0.0 {
                 return Err(RunError::Compute("the pass rolled no distance".into()));
             }
+            let reference_wear = if self.paired {
+                let (w0, _, r0) =
+                    one_pass(&mut self.systems[0].2, &round, &offsets, self.settle_s[0])?;
+                record.simulated_s_total += r0.simulated_s_total;
+                record.wall_s += r0.wall_s;
+                Some(w0)
+            } else {
+                None
+            };
             return Ok(PassOutcome {
                 wear,
+                reference_wear,
                 simulated_distance_m: distance,
                 simulated_time_s: record.simulated_s_total,
                 record,
             });
         }
         // Several speed classes: k·w = (M/C) Σ_i m_i w̄_i, with w̄_i the depth per revolution
-        // of class i. The combined accumulator holds Σ m_i w̄_i over one circumference.
-        let mut per_rev: Vec<Vec<f64>> = polygons.iter().map(|p| vec![0.0; p.n_points()]).collect();
+        // of class i. The combined accumulator holds Σ m_i w̄_i over one circumference (no
+        // revolution samples: the paired reference, when asked for, still separates the wear
+        // locked to the wheel).
+        let zeros =
+            || -> Vec<Vec<f64>> { polygons.iter().map(|p| vec![0.0; p.n_points()]).collect() };
+        let mut per_rev = zeros();
+        let mut per_rev_ref = zeros();
         let mut record: Option<PassRecord> = None;
         let mut sim_s = 0.0;
         let mut wall_s = 0.0;
@@ -432,36 +463,74 @@ impl WearPass for WearRun {
             // Depth per revolution of the vehicle's distance (the same definition of k as a
             // single-speed pass: k = M / distance).
             let revs = distance / c;
-            for (acc, sum) in wear.iter().zip(per_rev.iter_mut()) {
-                for (s, d) in sum.iter_mut().zip(acc.depth_m()) {
-                    *s += *frac * d / revs;
-                }
-            }
             sim_s += rec.simulated_s_total;
             wall_s += rec.wall_s;
             warnings.extend(rec.warnings.iter().map(|w| format!("{speed} km/h: {w}")));
             if record.is_none() {
                 record = Some(rec);
             }
-        }
-        let wear = polygons
-            .iter()
-            .zip(&per_rev)
-            .map(|(p, d)| {
-                let mut acc = WearAccumulator::for_polygon(p);
-                let w = p.bin_width_m();
-                for (i, v) in d.iter().enumerate() {
-                    acc.add(i as f64 * w - 0.5 * w, w, *v);
+            if !self.paired {
+                for (acc, sum) in wear.iter().zip(per_rev.iter_mut()) {
+                    for (s, d) in sum.iter_mut().zip(acc.depth_m()) {
+                        *s += *frac * d / revs;
+                    }
                 }
-                acc
-            })
-            .collect();
+                continue;
+            }
+            let (w0, _, r0) = one_pass(sys, &round, &offsets, self.settle_s[k])?;
+            sim_s += r0.simulated_s_total;
+            wall_s += r0.wall_s;
+            // The update scales the reference's zero-mean (track-driven) part by √(M/C): a
+            // class's own pass of R_i revolutions must contribute √(m_i M/(C R_i)) × its
+            // zero-mean wear (its random-walk sum over the class's mileage), so it enters as
+            // √(m_i/R_i) × that; the mean and the locked difference D_i enter as m_i/R_i.
+            for ((acc, acc0), (sum, sum0)) in wear
+                .iter()
+                .zip(&w0)
+                .zip(per_rev.iter_mut().zip(per_rev_ref.iter_mut()))
+            {
+                let n = acc0.n_bins() as f64;
+                let mean0 = acc0.depth_m().iter().sum::<f64>() / n;
+                let rand_w = (*frac / revs).sqrt();
+                for ((s, s0), (d, d0)) in sum
+                    .iter_mut()
+                    .zip(sum0.iter_mut())
+                    .zip(acc.depth_m().iter().zip(acc0.depth_m()))
+                {
+                    *s += *frac * (d - d0) / revs;
+                    *s0 += *frac * mean0 / revs + rand_w * (d0 - mean0);
+                }
+            }
+        }
+        if self.paired {
+            // the polygon's synthetic wear: reference + locked difference
+            for (s, s0) in per_rev.iter_mut().zip(&per_rev_ref) {
+                s.iter_mut().zip(s0).for_each(|(a, b)| *a += b);
+            }
+        }
+        let to_acc = |sums: &[Vec<f64>]| -> Vec<WearAccumulator> {
+            polygons
+                .iter()
+                .zip(sums)
+                .map(|(p, d)| {
+                    let mut acc = WearAccumulator::for_polygon(p);
+                    let w = p.bin_width_m();
+                    for (i, v) in d.iter().enumerate() {
+                        acc.add(i as f64 * w - 0.5 * w, w, *v);
+                    }
+                    acc
+                })
+                .collect()
+        };
+        let wear = to_acc(&per_rev);
+        let reference_wear = self.paired.then(|| to_acc(&per_rev_ref));
         let mut record = record.unwrap_or_default();
         record.simulated_s_total = sim_s;
         record.wall_s = wall_s;
         record.warnings = warnings;
         Ok(PassOutcome {
             wear,
+            reference_wear,
             simulated_distance_m: c,
             simulated_time_s: sim_s,
             record,
@@ -504,6 +573,7 @@ pub fn prepare(loaded: &LoadedScenario) -> Result<WearRun, RunError> {
         track: loaded.scenario.track.clone(),
         track_lengths_m,
         vary_track: loaded.scenario.simulation.vary_track_per_iteration,
+        paired: loaded.scenario.evolution.paired_round_pass,
         phase_seed: loaded.scenario.track.irregularity_seed,
         randomise_phase: loaded.scenario.simulation.randomise_wheel_phase,
     })

@@ -12,6 +12,13 @@ const SHORT: &[&str] = &[
     "track.irregularity_class=0",
 ];
 
+/// The seed's linear Eq. 10 (no paired reference, no coherence split): the mileage split is
+/// then exact, whatever the classes.
+const LINEAR: &[&str] = &[
+    "evolution.paired_round_pass=false",
+    "evolution.coherence_threshold=0",
+];
+
 fn final_polygon(extra: &[&str]) -> Vec<f64> {
     let mut o: Vec<String> = SHORT.iter().map(|s| s.to_string()).collect();
     o.extend(extra.iter().map(|s| s.to_string()));
@@ -32,13 +39,16 @@ fn final_polygon(extra: &[&str]) -> Vec<f64> {
 /// speed: the passes are identical (deterministic), so the combined depth per revolution
 /// equals the single pass's depth per revolution, and k·w follows. Only the order of the
 /// floating-point sums differs: 1e-9 of the largest change is far above that round-off
-/// (≈1e-15) and far below any modelling difference.
+/// (≈1e-15) and far below any modelling difference. With the linear update (LINEAR); the
+/// default update scales the track-driven part by √k per class, and two identical class
+/// passes are then not two independent samples, so the invariance does not hold there by
+/// design (see `paired_split_keeps_the_locked_part`).
 #[test]
 fn split_over_equal_speeds_equals_the_single_speed() {
-    let base = final_polygon(&[]);
-    let split = final_polygon(&[
-        "operation.speed_distribution=[{speed_kmh = 70.0, mileage_fraction = 0.3}, {speed_kmh = 70.0, mileage_fraction = 0.7}]",
-    ]);
+    let base = final_polygon(LINEAR);
+    let mut o = LINEAR.to_vec();
+    o.push("operation.speed_distribution=[{speed_kmh = 70.0, mileage_fraction = 0.3}, {speed_kmh = 70.0, mileage_fraction = 0.7}]");
+    let split = final_polygon(&o);
     let init = {
         let loaded = load_scenario("paper-flat-model-ii", &[]).unwrap();
         initial_state(&loaded).unwrap().polygons[0]
@@ -73,4 +83,33 @@ fn different_speeds_give_a_different_update() {
         .map(|(a, b)| (a - b).abs())
         .fold(0.0, f64::max);
     assert!(diff > 1e-12, "no difference {diff:e}");
+}
+
+/// With the paired update, a split over two equal speeds keeps the locked part and the mean
+/// loss of the single speed: on a round wheel on a smooth track the locked difference is
+/// exactly zero, so both polygons change only by the track-driven part, which for classes of
+/// shares 0.3/0.7 run on the same track enters with √0.3 + √0.7 = 1.3837 instead of 1 (two
+/// identical passes add coherently): the ratio of the changes is that factor to 1e-9.
+#[test]
+fn paired_split_keeps_the_locked_part() {
+    let round = ["wheel.initial.kind=\"round\""];
+    let single = final_polygon(&round);
+    let split = final_polygon(&[
+        round[0],
+        "operation.speed_distribution=[{speed_kmh = 70.0, mileage_fraction = 0.3}, {speed_kmh = 70.0, mileage_fraction = 0.7}]",
+    ]);
+    let dev = |v: &[f64]| {
+        let m = v.iter().sum::<f64>() / v.len() as f64;
+        v.iter().map(|x| (x - m).abs()).fold(0.0, f64::max)
+    };
+    let (a, b) = (dev(&single), dev(&split));
+    assert!(
+        a > 0.0,
+        "the track-driven part is not zero on a smooth track (sleepers)"
+    );
+    let expect = 0.3f64.sqrt() + 0.7f64.sqrt();
+    assert!(
+        (b / a / expect - 1.0).abs() < 1e-9,
+        "{b:e} / {a:e} vs {expect}"
+    );
 }
