@@ -1,0 +1,161 @@
+//! Issue 5, the seed's findings at reduced size: one wear iteration from the seed's flat
+//! (0.15 m × 0.1 mm) on a smooth track (no track-driven scatter, so a short pass measures the
+//! flat-locked wear cleanly), comparing the change of the out-of-roundness by harmonic order
+//! between the models. What is asserted is a ratio between models of the same scenario, from
+//! the physics (the wheelset's 81.0/132.5 Hz modes at 70 km/h are orders 16.4 and 26.8; the
+//! P2 resonance with the flexible rails ≈ 35 Hz is order 7); no figure of the seed enters.
+
+use polywear::run::{initial_state, prepare};
+use polywear::source::load_scenario;
+use polywear_evolution::{run_evolution, spectrum, NoObserver, WheelPolygon};
+
+/// rms over the orders `lo..=hi` of the amplitude of the change of wheel 1l, µm.
+fn change_band_rms(preset: &str, bands: &[(usize, usize)]) -> Vec<f64> {
+    let o: Vec<String> = [
+        "track.irregularity_class=0",
+        "evolution.iterations=1",
+        "evolution.pass_revolutions=6",
+        "evolution.settling_distance_m=10.0",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    let loaded = load_scenario(preset, &o).unwrap();
+    let state = initial_state(&loaded).unwrap();
+    let before = state.polygons[0].clone();
+    let mut pass = prepare(&loaded).unwrap();
+    let end = run_evolution(
+        &loaded.scenario.evolution,
+        state,
+        &mut pass,
+        &mut NoObserver,
+    )
+    .unwrap();
+    let d: Vec<f64> = end.polygons[0]
+        .samples_m()
+        .iter()
+        .zip(before.samples_m())
+        .map(|(a, b)| a - b)
+        .collect();
+    let change = WheelPolygon::from_samples(before.circumference_m(), d).unwrap();
+    let sp = spectrum(&change, 40).unwrap();
+    bands
+        .iter()
+        .map(|&(lo, hi)| {
+            (lo..=hi)
+                .map(|n| sp.amplitude_um[n - 1].powi(2))
+                .sum::<f64>()
+                .sqrt()
+        })
+        .collect()
+}
+
+/// Seed §3.2 / Figure 13: the flat-locked wear of orders 16–25 is stronger with the flexible
+/// wheelset (Model-I) than with the rigid one (Model-II), and that of orders 5–10 (P2, the
+/// sleeper support) stronger with the flexible rails. Measured (6-revolution pass, smooth
+/// track): orders 16–25 Model-I 1.3× Model-II; orders 5–10 Model-II 1.1× Model-I. We assert
+/// the 16–25 ordering with a margin of 1.1 (half the measured excess: a model without the
+/// wheelset's flexibility in the contact, or with its modes far from 81/132 Hz, gives ≤ 1);
+/// the 5–10 ordering is printed, not asserted: its measured margin (10 %) is within what the
+/// lumped track's calibration can move.
+#[test]
+fn flexible_wheelset_grows_orders_16_to_25_more() {
+    let bands = [(16, 25), (5, 10), (26, 35)];
+    let m1 = change_band_rms("paper-flat-model-i", &bands);
+    let m2 = change_band_rms("paper-flat-model-ii", &bands);
+    eprintln!("orders 16-25 / 5-10 / 26-35, change rms µm: Model-I {m1:?}, Model-II {m2:?}");
+    assert!(m1[0] > 0.0 && m2[0] > 0.0);
+    assert!(
+        m1[0] > 1.1 * m2[0],
+        "orders 16-25: Model-I {} µm vs Model-II {} µm",
+        m1[0],
+        m2[0]
+    );
+}
+
+/// The growth rate of each order in one iteration: the in-phase part of the change of the
+/// out-of-roundness relative to the current harmonic, `Re(ΔZ_n / Z_n)` (> 0: the order grows),
+/// for wheel 1l on a smooth track from the seed's flat, at `speed_kmh`.
+fn growth_ratio(preset: &str, speed_kmh: f64) -> Vec<f64> {
+    let o: Vec<String> = [
+        "track.irregularity_class=0".to_string(),
+        "evolution.iterations=1".to_string(),
+        "evolution.pass_revolutions=6".to_string(),
+        "evolution.settling_distance_m=10.0".to_string(),
+        format!("operation.speed_kmh={speed_kmh}"),
+    ]
+    .to_vec();
+    let loaded = load_scenario(preset, &o).unwrap();
+    let state = initial_state(&loaded).unwrap();
+    let before = state.polygons[0].clone();
+    let mut pass = prepare(&loaded).unwrap();
+    let end = run_evolution(
+        &loaded.scenario.evolution,
+        state,
+        &mut pass,
+        &mut NoObserver,
+    )
+    .unwrap();
+    let d: Vec<f64> = end.polygons[0]
+        .samples_m()
+        .iter()
+        .zip(before.samples_m())
+        .map(|(a, b)| a - b)
+        .collect();
+    let change = WheelPolygon::from_samples(before.circumference_m(), d).unwrap();
+    let sc = spectrum(&change, 40).unwrap();
+    let sz = spectrum(&before, 40).unwrap();
+    (0..40)
+        .map(|i| {
+            sc.amplitude_um[i] / sz.amplitude_um[i] * (sc.phase_rad[i] - sz.phase_rad[i]).cos()
+        })
+        .collect()
+}
+
+/// Seed Figure 14 and the "fixed-frequency mechanism": the order that grows fastest among
+/// 12–40 falls as the speed rises so that its passing frequency n·v/C stays put. Measured
+/// (Model-I, smooth track, 6 revolutions): order 23 at 60 km/h (97.6 Hz), 20 at 70 km/h
+/// (99.0 Hz), 19 at 75 km/h (100.8 Hz) — the wheelset's first bending mode (81.0 Hz free-free)
+/// stiffened by the contact with the track. We assert at 60 and 75 km/h: the fastest order is
+/// higher at 60 km/h, and the two passing frequencies agree within 10 % (the order resolution
+/// alone is ±1 order in 20, 5 %; a fixed-wavelength mechanism would give the same order, 25 %
+/// apart in frequency).
+#[test]
+fn fastest_growing_high_order_follows_a_fixed_frequency() {
+    let c = 3.927;
+    let mut out = Vec::new();
+    for v in [60.0, 75.0] {
+        let g = growth_ratio("paper-flat-model-i", v);
+        let (i, gmax) =
+            (11..40)
+                .map(|i| (i, g[i]))
+                .fold((0, f64::MIN), |a, b| if b.1 > a.1 { b } else { a });
+        let n = i + 1;
+        let f = n as f64 * v / 3.6 / c;
+        eprintln!("{v} km/h: fastest order {n} (growth {gmax:.2e} per iteration), {f:.1} Hz");
+        assert!(gmax > 0.0, "no order of 12-40 grows at {v} km/h");
+        out.push((n, f));
+    }
+    assert!(out[0].0 > out[1].0, "orders {:?}", out);
+    let (f60, f75) = (out[0].1, out[1].1);
+    assert!(
+        (f60 / f75 - 1.0).abs() < 0.10,
+        "passing frequencies {f60:.1} Hz at 60 km/h and {f75:.1} Hz at 75 km/h"
+    );
+}
+
+/// The same finding as a growth rate: at 70 km/h the fastest growth of orders 16–25 with the
+/// flexible wheelset (Model-I) is far above the rigid wheelset's (Model-II), whose orders
+/// 18–25 do not grow at all on a smooth track. Measured: Model-I 3.2e-2 per iteration
+/// (order 20), Model-II 1.3e-2 (order 16, the tail of its low-order growth); asserted with a
+/// factor 1.5 (measured 2.5).
+#[test]
+fn flexible_wheelset_growth_rate_of_orders_16_to_25() {
+    let g1 = growth_ratio("paper-flat-model-i", 70.0);
+    let g2 = growth_ratio("paper-flat-model-ii", 70.0);
+    let max = |g: &[f64]| g[15..25].iter().cloned().fold(f64::MIN, f64::max);
+    let (m1, m2) = (max(&g1), max(&g2));
+    eprintln!("fastest growth of orders 16-25 at 70 km/h: Model-I {m1:.2e}, Model-II {m2:.2e}");
+    assert!(m1 > 0.0);
+    assert!(m1 > 1.5 * m2, "Model-I {m1:.2e} vs Model-II {m2:.2e}");
+}
