@@ -181,6 +181,7 @@ pub fn pass_options(sc: &Scenario, channels: Vec<String>) -> PassOptions {
         normal_model: sc.contact.normal_model,
         tangential_model: sc.contact.tangential_model,
         circumference_m: sc.wheelset.circumference_m,
+        rail_lateral_velocity_filter_hz: sc.simulation.rail_velocity_filter_hz,
         tread_band_half_width_m: if sc.evolution.tread_band_half_width_m >= 1.0 {
             f64::INFINITY
         } else {

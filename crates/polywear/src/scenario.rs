@@ -357,6 +357,12 @@ pub struct SimulationSection {
     /// than one stretch repeated (whose flange contacts would otherwise dominate the wear).
     /// Reproducible and resumable. No effect on a smooth track or a measured file.
     pub vary_track_per_iteration: bool,
+    /// Cut-off of the first-order low-pass filter on the rail's lateral and longitudinal
+    /// velocities where they enter the creepages, Hz (default 100; 0 = no filter), 0–1e5.
+    /// A numerical stabiliser of the explicit creep-force loop on the rail head's small local
+    /// modal mass (physics.md "Wheel/rail contact in the dynamics"); it attenuates the rail's
+    /// contribution to the creepage above ~100 Hz (gain 0.61 at 130 Hz).
+    pub rail_velocity_filter_hz: f64,
 }
 
 impl Default for SimulationSection {
@@ -366,6 +372,7 @@ impl Default for SimulationSection {
             record_every: 1,
             randomise_wheel_phase: true,
             vary_track_per_iteration: true,
+            rail_velocity_filter_hz: 100.0,
         }
     }
 }
@@ -374,6 +381,7 @@ impl SimulationSection {
     /// Check the ranges.
     pub fn validate(&self) -> Result<(), ParamError> {
         check_range("time_step_s", self.time_step_s, 1e-6, 1e-3)?;
+        check_range("rail_velocity_filter_hz", self.rail_velocity_filter_hz, 0.0, 1e5)?;
         if self.record_every == 0 {
             return Err(ParamError::new("record_every", 0, ">= 1"));
         }
