@@ -579,6 +579,33 @@ enum Channel {
 
 type ChannelCtor = fn(usize, Side) -> Channel;
 
+/// Wear of one patch: Eq. 11's depth within the tread band and the wear number (Eq. 12).
+fn band_wear(
+    fields: &polywear_contact::patch::ElementFields,
+    creepage: [f64; 3],
+    options: &PassOptions,
+    strip_depth_m: &mut Vec<f64>,
+    contact_y_m: f64,
+    cos_gamma: f64,
+) -> (f64, f64) {
+    let pw = patch_wear(
+        fields,
+        creepage,
+        &options.wear_law,
+        STEEL_DENSITY_KG_M3,
+        Some(strip_depth_m),
+    );
+    let d = tread_band_depth(
+        &pw,
+        fields,
+        strip_depth_m,
+        contact_y_m,
+        cos_gamma,
+        options.tread_band_half_width_m,
+    );
+    (d, pw.wear_number_n)
+}
+
 /// Eq. 11's per-pass depth restricted to the tread band: the largest depth of the strips
 /// whose lateral position on the wheel, `contact_y_m + y_strip·cos γ` (the patch's lateral
 /// axis lies in the contact plane), is within `half_width_m` of the nominal rolling circle.
@@ -1093,23 +1120,16 @@ impl CoupledSystem {
                         fy += res.fy_n;
                         mz += res.mz_nm;
                         if self.compute_wear {
-                            let pw = patch_wear(
+                            let (d, wn) = band_wear(
                                 fields,
                                 [xi, eta, phi],
-                                &self.options.wear_law,
-                                STEEL_DENSITY_KG_M3,
-                                Some(&mut self.strip_depth_m),
-                            );
-                            let d = tread_band_depth(
-                                &pw,
-                                fields,
-                                &self.strip_depth_m,
+                                &self.options,
+                                &mut self.strip_depth_m,
                                 cp.wheel_lateral_offset_m,
                                 cgam,
-                                self.options.tread_band_half_width_m,
                             );
                             wear_depth = f64::max(wear_depth, d);
-                            wear_number += pw.wear_number_n;
+                            wear_number += wn;
                         }
                     }
                 } else if normal > 0.0 {
@@ -1153,22 +1173,14 @@ impl CoupledSystem {
                     fy = res.fy_n;
                     mz = res.mz_nm;
                     if self.compute_wear {
-                        let pw = patch_wear(
+                        (wear_depth, wear_number) = band_wear(
                             fields,
                             [xi, eta, phi],
-                            &self.options.wear_law,
-                            STEEL_DENSITY_KG_M3,
-                            Some(&mut self.strip_depth_m),
-                        );
-                        wear_depth = tread_band_depth(
-                            &pw,
-                            fields,
-                            &self.strip_depth_m,
+                            &self.options,
+                            &mut self.strip_depth_m,
                             cp.wheel_lateral_offset_m,
                             cgam,
-                            self.options.tread_band_half_width_m,
                         );
-                        wear_number = pw.wear_number_n;
                     }
                 }
                 // force and moment on the wheel, track frame

@@ -652,6 +652,31 @@ pub fn simulate(loaded: &LoadedScenario) -> Result<Simulation, RunError> {
     })
 }
 
+/// Run a scenario's whole evolution in memory (no files, no observer): the initial state,
+/// `evolution.iterations` iterations, the final state. For scripts and tests; `polywear run`
+/// adds the files, the checkpoints and the progress bar.
+///
+/// ```no_run
+/// let loaded = polywear::source::load_scenario(
+///     "paper-flat-model-i",
+///     &["evolution.iterations=2".to_string()],
+/// )
+/// .unwrap();
+/// let end = polywear::run::evolve(&loaded).unwrap();
+/// assert_eq!(end.iteration, 2);
+/// ```
+pub fn evolve(loaded: &LoadedScenario) -> Result<EvolutionState, RunError> {
+    let state = initial_state(loaded)?;
+    let mut pass = prepare(loaded)?;
+    polywear_evolution::run_evolution(
+        &loaded.scenario.evolution,
+        state,
+        &mut pass,
+        &mut polywear_evolution::NoObserver,
+    )
+    .map_err(|e| RunError::Compute(e.to_string()))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -381,7 +381,12 @@ impl SimulationSection {
     /// Check the ranges.
     pub fn validate(&self) -> Result<(), ParamError> {
         check_range("time_step_s", self.time_step_s, 1e-6, 1e-3)?;
-        check_range("rail_velocity_filter_hz", self.rail_velocity_filter_hz, 0.0, 1e5)?;
+        check_range(
+            "rail_velocity_filter_hz",
+            self.rail_velocity_filter_hz,
+            0.0,
+            1e5,
+        )?;
         if self.record_every == 0 {
             return Err(ParamError::new("record_every", 0, ">= 1"));
         }

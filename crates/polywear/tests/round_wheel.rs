@@ -1,8 +1,7 @@
 //! Issue 5: "a wheel that starts round on a smooth track stays round (no spurious growth)".
 
-use polywear::run::{initial_state, prepare};
+use polywear::run::evolve;
 use polywear::source::load_scenario;
-use polywear_evolution::{run_evolution, NoObserver};
 
 /// A round wheel on a smooth track, Model-III, two iterations of 2000 km. The wear is
 /// nearly uniform: what is not uniform is the imprint of the sleeper passing (32.4 Hz at
@@ -25,15 +24,7 @@ fn round_wheel_on_smooth_track_stays_round() {
     .map(|s| s.to_string())
     .collect();
     let loaded = load_scenario("paper-flat-model-iii", &o).unwrap();
-    let state = initial_state(&loaded).unwrap();
-    let mut pass = prepare(&loaded).unwrap();
-    let end = run_evolution(
-        &loaded.scenario.evolution,
-        state,
-        &mut pass,
-        &mut NoObserver,
-    )
-    .unwrap();
+    let end = evolve(&loaded).unwrap();
     for (w, p) in end.polygons.iter().enumerate() {
         let loss = end.mean_radius_loss_m[w];
         assert!(

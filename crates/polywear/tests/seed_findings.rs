@@ -5,32 +5,23 @@
 //! the physics (the wheelset's 81.0/132.5 Hz modes at 70 km/h are orders 16.4 and 26.8; the
 //! P2 resonance with the flexible rails ≈ 35 Hz is order 7); no figure of the seed enters.
 
-use polywear::run::{initial_state, prepare};
+use polywear::run::{evolve, initial_state};
 use polywear::source::load_scenario;
-use polywear_evolution::{run_evolution, spectrum, NoObserver, WheelPolygon};
+use polywear_evolution::{spectrum, WheelPolygon};
 
-/// rms over the orders `lo..=hi` of the amplitude of the change of wheel 1l, µm.
-fn change_band_rms(preset: &str, bands: &[(usize, usize)]) -> Vec<f64> {
-    let o: Vec<String> = [
-        "track.irregularity_class=0",
-        "evolution.iterations=1",
-        "evolution.pass_revolutions=6",
-        "evolution.settling_distance_m=10.0",
-    ]
-    .iter()
-    .map(|s| s.to_string())
-    .collect();
+/// One wear iteration of `preset` from the seed's flat on a smooth track (6-revolution pass,
+/// 10 m settling) at `speed_kmh`: wheel 1l's out-of-roundness before, and its change.
+fn one_iteration(preset: &str, speed_kmh: f64) -> (WheelPolygon, WheelPolygon) {
+    let o: Vec<String> = vec![
+        "track.irregularity_class=0".into(),
+        "evolution.iterations=1".into(),
+        "evolution.pass_revolutions=6".into(),
+        "evolution.settling_distance_m=10.0".into(),
+        format!("operation.speed_kmh={speed_kmh}"),
+    ];
     let loaded = load_scenario(preset, &o).unwrap();
-    let state = initial_state(&loaded).unwrap();
-    let before = state.polygons[0].clone();
-    let mut pass = prepare(&loaded).unwrap();
-    let end = run_evolution(
-        &loaded.scenario.evolution,
-        state,
-        &mut pass,
-        &mut NoObserver,
-    )
-    .unwrap();
+    let before = initial_state(&loaded).unwrap().polygons[0].clone();
+    let end = evolve(&loaded).unwrap();
     let d: Vec<f64> = end.polygons[0]
         .samples_m()
         .iter()
@@ -38,6 +29,12 @@ fn change_band_rms(preset: &str, bands: &[(usize, usize)]) -> Vec<f64> {
         .map(|(a, b)| a - b)
         .collect();
     let change = WheelPolygon::from_samples(before.circumference_m(), d).unwrap();
+    (before, change)
+}
+
+/// rms over the orders `lo..=hi` of the amplitude of the change of wheel 1l at 70 km/h, µm.
+fn change_band_rms(preset: &str, bands: &[(usize, usize)]) -> Vec<f64> {
+    let (_, change) = one_iteration(preset, 70.0);
     let sp = spectrum(&change, 40).unwrap();
     bands
         .iter()
@@ -77,32 +74,7 @@ fn flexible_wheelset_grows_orders_16_to_25_more() {
 /// out-of-roundness relative to the current harmonic, `Re(ΔZ_n / Z_n)` (> 0: the order grows),
 /// for wheel 1l on a smooth track from the seed's flat, at `speed_kmh`.
 fn growth_ratio(preset: &str, speed_kmh: f64) -> Vec<f64> {
-    let o: Vec<String> = [
-        "track.irregularity_class=0".to_string(),
-        "evolution.iterations=1".to_string(),
-        "evolution.pass_revolutions=6".to_string(),
-        "evolution.settling_distance_m=10.0".to_string(),
-        format!("operation.speed_kmh={speed_kmh}"),
-    ]
-    .to_vec();
-    let loaded = load_scenario(preset, &o).unwrap();
-    let state = initial_state(&loaded).unwrap();
-    let before = state.polygons[0].clone();
-    let mut pass = prepare(&loaded).unwrap();
-    let end = run_evolution(
-        &loaded.scenario.evolution,
-        state,
-        &mut pass,
-        &mut NoObserver,
-    )
-    .unwrap();
-    let d: Vec<f64> = end.polygons[0]
-        .samples_m()
-        .iter()
-        .zip(before.samples_m())
-        .map(|(a, b)| a - b)
-        .collect();
-    let change = WheelPolygon::from_samples(before.circumference_m(), d).unwrap();
+    let (before, change) = one_iteration(preset, speed_kmh);
     let sc = spectrum(&change, 40).unwrap();
     let sz = spectrum(&before, 40).unwrap();
     (0..40)

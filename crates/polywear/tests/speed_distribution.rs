@@ -1,9 +1,8 @@
 //! The speed-distribution run (`operation.speed_distribution`): each iteration's mileage is
 //! split over speed classes, one pass per class, k·w = (M/C) Σ m_i w̄_i.
 
-use polywear::run::{initial_state, prepare};
+use polywear::run::{evolve, initial_state};
 use polywear::source::load_scenario;
-use polywear_evolution::{run_evolution, NoObserver};
 
 const SHORT: &[&str] = &[
     "evolution.iterations=1",
@@ -23,15 +22,7 @@ fn final_polygon(extra: &[&str]) -> Vec<f64> {
     let mut o: Vec<String> = SHORT.iter().map(|s| s.to_string()).collect();
     o.extend(extra.iter().map(|s| s.to_string()));
     let loaded = load_scenario("paper-flat-model-ii", &o).unwrap();
-    let state = initial_state(&loaded).unwrap();
-    let mut pass = prepare(&loaded).unwrap();
-    let end = run_evolution(
-        &loaded.scenario.evolution,
-        state,
-        &mut pass,
-        &mut NoObserver,
-    )
-    .unwrap();
+    let end = evolve(&loaded).unwrap();
     end.polygons[0].samples_m().to_vec()
 }
 
