@@ -580,12 +580,16 @@ enum Channel {
 type ChannelCtor = fn(usize, Side) -> Channel;
 
 /// Wear of one patch: Eq. 11's depth within the tread band and the wear number (Eq. 12).
+/// `strip_y_sign` turns the patch's strip coordinate into track y: +1 for the Hertz patch
+/// (its lateral axis has a +cos γ track-y component on both wheels), σ for KP patches (whose
+/// strip coordinate is positive towards the field side).
 fn band_wear(
     fields: &polywear_contact::patch::ElementFields,
     creepage: [f64; 3],
     options: &PassOptions,
     strip_depth_m: &mut Vec<f64>,
     contact_y_m: f64,
+    strip_y_sign: f64,
     cos_gamma: f64,
 ) -> (f64, f64) {
     let pw = patch_wear(
@@ -600,7 +604,7 @@ fn band_wear(
         fields,
         strip_depth_m,
         contact_y_m,
-        cos_gamma,
+        strip_y_sign * cos_gamma,
         options.tread_band_half_width_m,
     );
     (d, pw.wear_number_n)
@@ -608,7 +612,8 @@ fn band_wear(
 
 /// Eq. 11's per-pass depth restricted to the tread band: the largest depth of the strips
 /// whose lateral position on the wheel, `contact_y_m + y_strip·cos γ` (the patch's lateral
-/// axis lies in the contact plane), is within `half_width_m` of the nominal rolling circle.
+/// axis lies in the contact plane; `cos_gamma` carries the sign that turns the strip
+/// coordinate into track y), is within `half_width_m` of the nominal rolling circle.
 /// An infinite band gives the whole patch's maximum.
 fn tread_band_depth(
     pw: &polywear_contact::wear::PatchWear,
@@ -1126,6 +1131,7 @@ impl CoupledSystem {
                                 &self.options,
                                 &mut self.strip_depth_m,
                                 cp.wheel_lateral_offset_m,
+                                sg,
                                 cgam,
                             );
                             wear_depth = f64::max(wear_depth, d);
@@ -1179,6 +1185,7 @@ impl CoupledSystem {
                             &self.options,
                             &mut self.strip_depth_m,
                             cp.wheel_lateral_offset_m,
+                            1.0,
                             cgam,
                         );
                     }

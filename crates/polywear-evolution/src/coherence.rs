@@ -20,7 +20,8 @@
 //! - coherent part `g_n·c̄_n`, scaled by k; random part `(1 − g_n)·c̄_n`, scaled by `√k`
 //!   (its sum over the mileage's revolutions); order 0 (the mean radius loss) is coherent.
 //!
-//! With T = 0 every order is coherent and the update is the seed's Eq. 10 as written.
+//! With T = 0 every order is coherent (and without the paired reference of
+//! [`crate::apply_update_paired`] the update is the seed's Eq. 10 as written).
 //!
 //! ```
 //! use polywear_evolution::RevolutionSamples;

@@ -41,7 +41,9 @@ pub struct EvolutionParams {
     /// Threshold T, in standard errors, that separates the wear recurring every revolution
     /// (scaled by k) from the revolution-to-revolution scatter (scaled by √k: its sum over the
     /// mileage's revolutions grows like a random walk), default 1.5, 0 ..= 10. 0 scales all
-    /// of the pass's wear by k (the seed's Eq. 10 as written). T = 1.5 keeps an order whose
+    /// of the wheel-locked wear by k (with `paired_round_pass = false` as well: the seed's
+    /// Eq. 10 as written). The shrinkage biases growth low for orders near the threshold:
+    /// an order at 1.5 standard errors is scaled by √k, not k. T = 1.5 keeps an order whose
     /// per-pass mean is 2 standard errors with gain 0.44 and leaks 4 % of a pure-noise order's
     /// energy; T = 3 leaks 2·10⁻⁵ but needs passes of ≥ 40 revolutions for the flat-locked
     /// orders (≈ 1.5 standard errors on a 10-revolution pass of the default scenario) to pass.

@@ -116,10 +116,17 @@ impl WearAccumulator {
         self.rolled_m += len;
         if self.rolled_m >= end_of_rev {
             let first = (end_of_rev - before).clamp(0.0, len);
+            // the part rolled first: the low end of the segment rolling forwards, the high
+            // end rolling backwards
+            let (first_start, rest_start) = if ds_m > 0.0 {
+                (start, start + first)
+            } else {
+                (start + len - first, start)
+            };
             spread(
                 &mut self.current_revolution_m,
                 c,
-                start,
+                first_start,
                 first,
                 depth_per_pass_m,
             );
@@ -129,7 +136,7 @@ impl WearAccumulator {
             spread(
                 &mut self.current_revolution_m,
                 c,
-                start + first,
+                rest_start,
                 len - first,
                 depth_per_pass_m,
             );
@@ -278,5 +285,31 @@ mod tests {
         acc.add(f64::NAN, 0.01, 1.0);
         acc.add(0.1, 0.01, -1.0);
         assert_eq!(acc.rejected_steps(), 2);
+    }
+
+    /// Rolling backwards across revolution boundaries: constant depth 1 over 2.5 revolutions
+    /// in steps of −13 mm on a 1 m wheel of 64 bins (not commensurate with the bins or the
+    /// circumference). Each complete revolution sample must receive exactly 1 in every bin
+    /// (the step straddling a boundary is split with the part rolled first, the high end, in
+    /// the old revolution); to 1e-9 (round-off of the overlaps). Putting the wrong end of the
+    /// split step in a revolution moves up to 0.8 bin of depth between two bins.
+    #[test]
+    fn backward_rolling_splits_revolutions_at_the_right_end() {
+        let (c, n) = (1.0, 64);
+        let mut acc = WearAccumulator::new(n, c);
+        let ds: f64 = -0.013;
+        let steps = (2.5 * c / ds.abs()) as usize;
+        let mut s = 0.7;
+        for _ in 0..steps {
+            acc.add(s, ds, 1.0);
+            s = (s + ds).rem_euclid(c);
+        }
+        let samples = acc.revolution_samples();
+        assert_eq!(samples.revolutions(), 2);
+        for b in samples.blocks() {
+            for v in b {
+                assert!((v - 1.0).abs() < 1e-9, "{v}");
+            }
+        }
     }
 }

@@ -149,7 +149,9 @@ impl PassObserver for Collector<'_> {
             let w = wheel_index(step.wheelset + 1, side);
             let off = self.offsets_m.get(step.wheelset).copied().unwrap_or(0.0);
             if let Some(acc) = self.wear.get_mut(w) {
-                let s = wrap(step.s_m + off, acc.circumference_m());
+                // the patch's depth at the step's contact position s covers the step's
+                // segment centred on s (midpoint rule; s itself is the end of the step)
+                let s = wrap(step.s_m + off - 0.5 * step.rolled_m, acc.circumference_m());
                 acc.add(s, step.rolled_m, step.wear_depth_per_pass_m);
             }
         }
@@ -443,9 +445,12 @@ impl WearPass for WearRun {
             });
         }
         // Several speed classes: k·w = (M/C) Σ_i m_i w̄_i, with w̄_i the depth per revolution
-        // of class i. The combined accumulator holds Σ m_i w̄_i over one circumference (no
-        // revolution samples: the paired reference, when asked for, still separates the wear
-        // locked to the wheel).
+        // of class i. The combined accumulators (the wheels', and the round-wheel reference's
+        // when paired) hold Σ m_i w̄_i over one circumference. They carry no revolution
+        // samples, so the locked difference is scaled by k whole (no coherence split), and the
+        // reference's zero-mean part enters as a per-revolution mean: its √k scaling then
+        // underestimates the track-driven scatter by √(revolutions per class) — a small term
+        // either way (physics.md).
         let zeros =
             || -> Vec<Vec<f64>> { polygons.iter().map(|p| vec![0.0; p.n_points()]).collect() };
         let mut per_rev = zeros();
@@ -481,32 +486,19 @@ impl WearPass for WearRun {
             let (w0, _, r0) = one_pass(sys, &round, &offsets, self.settle_s[k])?;
             sim_s += r0.simulated_s_total;
             wall_s += r0.wall_s;
-            // The update scales the reference's zero-mean (track-driven) part by √(M/C): a
-            // class's own pass of R_i revolutions must contribute √(m_i M/(C R_i)) × its
-            // zero-mean wear (its random-walk sum over the class's mileage), so it enters as
-            // √(m_i/R_i) × that; the mean and the locked difference D_i enter as m_i/R_i.
             for ((acc, acc0), (sum, sum0)) in wear
                 .iter()
                 .zip(&w0)
                 .zip(per_rev.iter_mut().zip(per_rev_ref.iter_mut()))
             {
-                let n = acc0.n_bins() as f64;
-                let mean0 = acc0.depth_m().iter().sum::<f64>() / n;
-                let rand_w = (*frac / revs).sqrt();
                 for ((s, s0), (d, d0)) in sum
                     .iter_mut()
                     .zip(sum0.iter_mut())
                     .zip(acc.depth_m().iter().zip(acc0.depth_m()))
                 {
-                    *s += *frac * (d - d0) / revs;
-                    *s0 += *frac * mean0 / revs + rand_w * (d0 - mean0);
+                    *s += *frac * d / revs;
+                    *s0 += *frac * d0 / revs;
                 }
-            }
-        }
-        if self.paired {
-            // the polygon's synthetic wear: reference + locked difference
-            for (s, s0) in per_rev.iter_mut().zip(&per_rev_ref) {
-                s.iter_mut().zip(s0).for_each(|(a, b)| *a += b);
             }
         }
         let to_acc = |sums: &[Vec<f64>]| -> Vec<WearAccumulator> {

@@ -76,13 +76,16 @@ fn different_speeds_give_a_different_update() {
     assert!(diff > 1e-12, "no difference {diff:e}");
 }
 
-/// With the paired update, a split over two equal speeds keeps the locked part and the mean
-/// loss of the single speed: on a round wheel on a smooth track the locked difference is
-/// exactly zero, so both polygons change only by the track-driven part, which for classes of
-/// shares 0.3/0.7 run on the same track enters with √0.3 + √0.7 = 1.3837 instead of 1 (two
-/// identical passes add coherently): the ratio of the changes is that factor to 1e-9.
+/// With the paired update, a split over two equal speeds keeps the mean loss and scales the
+/// track-driven part as a per-revolution mean over the classes (run.rs): on a round wheel on a
+/// smooth track the locked difference is exactly zero, so both polygons change only by the
+/// track-driven part, √(M/d)·Z for the single speed and √(M/C)·Z·C/d for the split, a ratio
+/// √(C/d) = 1/√(revolutions rolled). With one revolution per pass the wheel rolls the vehicle's
+/// distance to within the longitudinal creepage and the spin perturbation (≤ 1e-3), so the
+/// ratio is 1 within 1e-3; a weighting by √(mileage share) instead (1.38) or a missing
+/// reference (0) fails by far.
 #[test]
-fn paired_split_keeps_the_locked_part() {
+fn paired_split_scales_the_track_driven_part_per_revolution() {
     let round = ["wheel.initial.kind=\"round\""];
     let single = final_polygon(&round);
     let split = final_polygon(&[
@@ -94,13 +97,6 @@ fn paired_split_keeps_the_locked_part() {
         v.iter().map(|x| (x - m).abs()).fold(0.0, f64::max)
     };
     let (a, b) = (dev(&single), dev(&split));
-    assert!(
-        a > 0.0,
-        "the track-driven part is not zero on a smooth track (sleepers)"
-    );
-    let expect = 0.3f64.sqrt() + 0.7f64.sqrt();
-    assert!(
-        (b / a / expect - 1.0).abs() < 1e-9,
-        "{b:e} / {a:e} vs {expect}"
-    );
+    assert!(a > 0.0, "no track-driven part on a smooth track (sleepers)");
+    assert!((b / a - 1.0).abs() < 1e-3, "{b:e} / {a:e}");
 }
