@@ -73,6 +73,18 @@ fn run_writes_every_contract_file_and_a_killed_run_resumes_to_the_same_bits() {
         let sp = read(&it.join("spectrum.csv"));
         assert!(sp.starts_with("order,amplitude_um,level_db\n"));
         assert_eq!(sp.lines().count(), 41, "orders 1..=40");
+        // the update of every wheel (k, revolutions sampled, coherent share), iterations 1..
+        if i > 0 {
+            let u: serde_json::Value =
+                serde_json::from_str(&read(&it.join("update.json"))).unwrap();
+            let wheels = u["wheels"].as_array().unwrap();
+            assert_eq!(wheels.len(), 8);
+            for w in wheels {
+                assert!(w["k_scale"].as_f64().unwrap() > 1.0);
+                let f = w["coherent_fraction"].as_f64().unwrap();
+                assert!((0.0..=1.0 + 1e-9).contains(&f), "coherent share {f}");
+            }
+        }
         assert!(!poly.contains("NaN") && !sp.contains("inf"));
     }
     let resolved = read(&full.join("scenario.resolved.toml"));
@@ -204,6 +216,30 @@ fn new_user_mistakes_get_exit_2_and_a_way_to_fix_them() {
         .stderr(
             predicate::str::contains("operation.friction").and(predicate::str::contains("allowed")),
         );
+    // The wear-update keys of this session: out of range, with the key and the range.
+    pw().args([
+        "run",
+        "paper-flat-model-iii",
+        "--set",
+        "evolution.coherence_threshold=12",
+    ])
+    .assert()
+    .code(2)
+    .stderr(
+        predicate::str::contains("evolution.coherence_threshold")
+            .and(predicate::str::contains("10")),
+    );
+    pw().args([
+        "run",
+        "paper-flat-model-iii",
+        "--set",
+        "evolution.tread_band_half_width_m=0",
+    ])
+    .assert()
+    .code(2)
+    .stderr(predicate::str::contains(
+        "evolution.tread_band_half_width_m",
+    ));
     // A missing file or a misspelt preset.
     pw().args(["run", "no/such/file.toml"])
         .assert()
