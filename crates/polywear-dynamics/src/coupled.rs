@@ -123,7 +123,7 @@ pub struct ContactPoint {
 
 /// Contact geometry as a function of the wheelset's lateral shift and roll relative to the
 /// rails (the contact crate's `ContactGeometryTable` is adapted to this trait).
-pub trait ContactGeometrySource {
+pub trait ContactGeometrySource: Send {
     /// The contact point of `side` for the relative lateral shift (m, +y left) and roll (rad).
     fn lookup(&self, lateral_shift_m: f64, roll_rad: f64, side: Side) -> ContactPoint;
     /// The undeformed normal gap across the tread around the primary contact point, in its
@@ -304,7 +304,7 @@ impl ContactGeometrySource for ProfileContact {
 }
 
 /// Rail irregularity seen by the contact: `(vertical, lateral)` deviation of one rail (m).
-pub trait RailIrregularity {
+pub trait RailIrregularity: Send {
     /// Deviation of `side`'s rail at `x_m`: (vertical up, lateral +y), m.
     fn at(&self, side: Side, x_m: f64) -> (f64, f64);
 }

@@ -207,10 +207,11 @@ pub enum TrackError {
     },
 }
 
-/// A track model stepped by an external explicit integrator.
+/// A track model stepped by an external explicit integrator (`Send`: a run may step two
+/// systems on two threads).
 ///
 /// The caller owns `disp`, `vel` and `acc` (length [`TrackModel::n_dof`]).
-pub trait TrackModel {
+pub trait TrackModel: Send {
     /// Number of degrees of freedom (length of the state vectors).
     fn n_dof(&self) -> usize;
 

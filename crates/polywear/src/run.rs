@@ -373,6 +373,43 @@ pub struct WearRun {
     vary_track: bool,
     /// Pair every pass with the same pass on round wheels (evolution.paired_round_pass).
     paired: bool,
+    /// The systems of the round-wheel reference passes (one per speed class when paired),
+    /// run on a second thread beside the main pass.
+    reference_systems: Vec<CoupledSystem>,
+}
+
+/// The pass on the current wheels and, when `reference` is given, the same pass on round
+/// wheels on a second thread (the two systems are independent and deterministic, so the
+/// result does not depend on the threads).
+#[allow(clippy::type_complexity)]
+fn paired_passes(
+    sys: &mut CoupledSystem,
+    reference: Option<&mut CoupledSystem>,
+    polygons: &[WheelPolygon],
+    round: &[WheelPolygon],
+    offsets_m: &[f64],
+    settle_s: f64,
+) -> Result<
+    (
+        (Vec<WearAccumulator>, f64, PassRecord),
+        Option<(Vec<WearAccumulator>, f64, PassRecord)>,
+    ),
+    RunError,
+> {
+    match reference {
+        None => Ok((one_pass(sys, polygons, offsets_m, settle_s)?, None)),
+        Some(r) => {
+            let (main, refp) = std::thread::scope(|scope| {
+                let h = scope.spawn(|| one_pass(r, round, offsets_m, settle_s));
+                let main = one_pass(sys, polygons, offsets_m, settle_s);
+                let refp = h.join().unwrap_or_else(|_| {
+                    Err(RunError::Compute("the reference pass panicked".into()))
+                });
+                (main, refp)
+            });
+            Ok((main?, Some(refp?)))
+        }
+    }
 }
 
 impl std::fmt::Debug for WearRun {
@@ -398,9 +435,17 @@ impl WearPass for WearRun {
         {
             let mut tp = self.track.clone();
             tp.irregularity_seed = pass_irregularity_seed(self.track.irregularity_seed, iteration);
-            for ((_, _, sys), len) in self.systems.iter_mut().zip(&self.track_lengths_m) {
+            for (k, ((_, _, sys), len)) in self
+                .systems
+                .iter_mut()
+                .zip(&self.track_lengths_m)
+                .enumerate()
+            {
                 let irr = polywear_track::irregularity::Irregularity::generate(&tp, *len)
                     .map_err(|e| RunError::Compute(format!("track irregularity: {e}")))?;
+                if let Some(r) = self.reference_systems.get_mut(k) {
+                    r.set_irregularity(Box::new(Irregularity(irr.clone())));
+                }
                 sys.set_irregularity(Box::new(Irregularity(irr)));
             }
         }
@@ -422,20 +467,23 @@ impl WearPass for WearRun {
             Vec::new()
         };
         if self.systems.len() == 1 {
-            let (wear, distance, mut record) =
-                one_pass(&mut self.systems[0].2, polygons, &offsets, self.settle_s[0])?;
+            let ((wear, distance, mut record), refp) = paired_passes(
+                &mut self.systems[0].2,
+                self.reference_systems.first_mut(),
+                polygons,
+                &round,
+                &offsets,
+                self.settle_s[0],
+            )?;
             if distance.is_nan() || distance <= 0.0 {
                 return Err(RunError::Compute("the pass rolled no distance".into()));
             }
-            let reference_wear = if self.paired {
-                let (w0, _, r0) =
-                    one_pass(&mut self.systems[0].2, &round, &offsets, self.settle_s[0])?;
+            // simulated time of both passes; the wall time is the main pass's (the reference
+            // ran beside it)
+            let reference_wear = refp.map(|(w0, _, r0)| {
                 record.simulated_s_total += r0.simulated_s_total;
-                record.wall_s += r0.wall_s;
-                Some(w0)
-            } else {
-                None
-            };
+                w0
+            });
             return Ok(PassOutcome {
                 wear,
                 reference_wear,
@@ -460,7 +508,14 @@ impl WearPass for WearRun {
         let mut wall_s = 0.0;
         let mut warnings = Vec::new();
         for (k, (speed, frac, sys)) in self.systems.iter_mut().enumerate() {
-            let (wear, distance, rec) = one_pass(sys, polygons, &offsets, self.settle_s[k])?;
+            let ((wear, distance, rec), refp) = paired_passes(
+                sys,
+                self.reference_systems.get_mut(k),
+                polygons,
+                &round,
+                &offsets,
+                self.settle_s[k],
+            )?;
             if distance.is_nan() || distance <= 0.0 {
                 return Err(RunError::Compute(format!(
                     "the pass at {speed} km/h rolled no distance"
@@ -475,17 +530,15 @@ impl WearPass for WearRun {
             if record.is_none() {
                 record = Some(rec);
             }
-            if !self.paired {
+            let Some((w0, _, r0)) = refp else {
                 for (acc, sum) in wear.iter().zip(per_rev.iter_mut()) {
                     for (s, d) in sum.iter_mut().zip(acc.depth_m()) {
                         *s += *frac * d / revs;
                     }
                 }
                 continue;
-            }
-            let (w0, _, r0) = one_pass(sys, &round, &offsets, self.settle_s[k])?;
+            };
             sim_s += r0.simulated_s_total;
-            wall_s += r0.wall_s;
             for ((acc, acc0), (sum, sum0)) in wear
                 .iter()
                 .zip(&w0)
@@ -539,6 +592,7 @@ pub fn prepare(loaded: &LoadedScenario) -> Result<WearRun, RunError> {
         ));
     }
     let mut systems = Vec::new();
+    let mut reference_systems = Vec::new();
     let mut track_lengths_m = Vec::new();
     for (k, (speed, frac)) in loaded
         .scenario
@@ -555,6 +609,9 @@ pub fn prepare(loaded: &LoadedScenario) -> Result<WearRun, RunError> {
         let (sys, length) = build_system_at(loaded, speed, channels)?;
         systems.push((speed, frac, sys));
         track_lengths_m.push(length);
+        if loaded.scenario.evolution.paired_round_pass {
+            reference_systems.push(build_system_at(loaded, speed, Vec::new())?.0);
+        }
     }
     let settle_s = systems
         .iter()
@@ -567,6 +624,7 @@ pub fn prepare(loaded: &LoadedScenario) -> Result<WearRun, RunError> {
         track_lengths_m,
         vary_track: loaded.scenario.simulation.vary_track_per_iteration,
         paired: loaded.scenario.evolution.paired_round_pass,
+        reference_systems,
         phase_seed: loaded.scenario.track.irregularity_seed,
         randomise_phase: loaded.scenario.simulation.randomise_wheel_phase,
     })
