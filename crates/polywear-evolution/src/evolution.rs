@@ -4,7 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::EvolutionError;
 use crate::polygon::WheelPolygon;
-use crate::update::{apply_update_paired, EvolutionParams, UpdateReport};
+use crate::update::{apply_update_classes, ClassUpdate, EvolutionParams, UpdateReport};
 use crate::wear::WearAccumulator;
 
 /// What one dynamics pass returns.
@@ -23,6 +23,23 @@ pub struct PassOutcome<R = ()> {
     pub simulated_time_s: f64,
     /// Anything else the caller wants handed to the observer (channels, statistics).
     pub record: R,
+    /// When the pass ran several speed classes (an operation's speed distribution): each
+    /// class's own wear, used for the update instead of `wear`/`reference_wear` (which then
+    /// hold the classes combined per revolution, for information). Empty for one speed.
+    pub classes: Vec<SpeedClassWear>,
+}
+
+/// The wear of one speed class of a pass.
+#[derive(Clone, Debug)]
+pub struct SpeedClassWear {
+    /// Share of the iteration's mileage run at this speed (0 < share ≤ 1).
+    pub mileage_fraction: f64,
+    /// Accumulated wear per wheel of this class's pass.
+    pub wear: Vec<WearAccumulator>,
+    /// The same pass on round wheels, when paired.
+    pub reference_wear: Option<Vec<WearAccumulator>>,
+    /// Distance of this class's pass while the wear was recorded, m.
+    pub simulated_distance_m: f64,
 }
 
 /// One dynamics pass over the current polygons (implemented by the coupled dynamics).
@@ -241,11 +258,56 @@ where
                 )));
             }
         }
+        for (i, cl) in outcome.classes.iter().enumerate() {
+            let dc = cl.simulated_distance_m;
+            let ok_refs = cl
+                .reference_wear
+                .as_ref()
+                .is_none_or(|r| r.len() == state.polygons.len());
+            let distance_ok = dc.is_finite() && dc > 0.0;
+            let share_ok = cl.mileage_fraction > 0.0 && cl.mileage_fraction <= 1.0;
+            if cl.wear.len() != state.polygons.len() || !ok_refs || !distance_ok || !share_ok {
+                return Err(invalid(format!(
+                    "speed class {i}: {} wheels, distance {dc} m, share {}",
+                    cl.wear.len(),
+                    cl.mileage_fraction
+                )));
+            }
+            let bad = cl
+                .wear
+                .iter()
+                .chain(cl.reference_wear.iter().flatten())
+                .any(|a| {
+                    a.rejected_steps() > 0 || a.depth_m().iter().any(|v| !v.is_finite() || *v < 0.0)
+                });
+            if bad {
+                return Err(invalid(format!(
+                    "speed class {i}: non-finite or negative wear"
+                )));
+            }
+        }
         let k = params.mileage_per_iteration_m() / d;
         let mut wheels = Vec::with_capacity(state.polygons.len());
         for (w, (poly, acc)) in state.polygons.iter_mut().zip(&outcome.wear).enumerate() {
-            let reference = outcome.reference_wear.as_ref().map(|r| &r[w]);
-            let r = apply_update_paired(poly, acc, reference, k, params, &mut scratch)
+            let classes: Vec<ClassUpdate<'_>> = if outcome.classes.is_empty() {
+                vec![ClassUpdate {
+                    k,
+                    wear: acc,
+                    reference: outcome.reference_wear.as_ref().map(|r| &r[w]),
+                }]
+            } else {
+                outcome
+                    .classes
+                    .iter()
+                    .map(|cl| ClassUpdate {
+                        k: cl.mileage_fraction * params.mileage_per_iteration_m()
+                            / cl.simulated_distance_m,
+                        wear: &cl.wear[w],
+                        reference: cl.reference_wear.as_ref().map(|r| &r[w]),
+                    })
+                    .collect()
+            };
+            let r = apply_update_classes(poly, &classes, params, &mut scratch)
                 .map_err(|e| invalid(format!("wheel {}: {e}", crate::wheel_name(w))))?;
             state.mean_radius_loss_m[w] += r.mean_radius_loss_m;
             wheels.push(r);
@@ -316,6 +378,7 @@ mod tests {
             Ok(PassOutcome {
                 wear,
                 reference_wear: None,
+                classes: Vec::new(),
                 simulated_distance_m: self.revs as f64 * C,
                 simulated_time_s: 1.0,
                 record: iteration,
@@ -515,6 +578,7 @@ mod tests {
                 Ok(PassOutcome {
                     wear: vec![acc],
                     reference_wear: None,
+                    classes: Vec::new(),
                     simulated_distance_m: 1.0,
                     simulated_time_s: 0.1,
                     record: (),

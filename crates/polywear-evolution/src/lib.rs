@@ -58,7 +58,7 @@ pub use coherence::{CoherenceSplit, RevolutionSamples};
 pub use error::{EvolutionError, PolygonError, PolygonFileError, WheelBuildError};
 pub use evolution::{
     run_evolution, EvolutionObserver, EvolutionState, IterationReport, NoObserver, PassOutcome,
-    WearPass,
+    SpeedClassWear, WearPass,
 };
 pub use file::{parse_polygon_csv, polygon_csv, polygons_csv, MeasuredPolygon, MIN_FILE_POINTS};
 pub use initial::{

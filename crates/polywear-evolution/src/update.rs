@@ -227,77 +227,150 @@ pub fn apply_update_paired(
     params: &EvolutionParams,
     scratch: &mut Vec<f64>,
 ) -> Result<UpdateReport, PolygonError> {
-    let n = polygon.n_points();
-    if wear.n_bins() != n {
-        return Err(PolygonError::GridMismatch {
-            expected: n,
-            found: wear.n_bins(),
-        });
+    apply_update_classes(
+        polygon,
+        &[ClassUpdate { k, wear, reference }],
+        params,
+        scratch,
+    )
+}
+
+/// The wear of one speed class of an iteration, with its own scale.
+#[derive(Clone, Copy, Debug)]
+pub struct ClassUpdate<'a> {
+    /// Scale of this class: its share of the mileage / its simulated distance.
+    pub k: f64,
+    /// The class's pass on the current wheels.
+    pub wear: &'a WearAccumulator,
+    /// The same pass on round wheels, when paired.
+    pub reference: Option<&'a WearAccumulator>,
+}
+
+/// One class's locked and random parts (unsmoothed, m) and its split statistics.
+struct ClassParts {
+    locked: Vec<f64>,
+    coherent: Vec<f64>,
+    random: Vec<f64>,
+    samples: u32,
+}
+
+fn class_parts(c: &ClassUpdate<'_>, n: usize, params: &EvolutionParams) -> ClassParts {
+    // D = W − W₀ (or W), its per-revolution samples, and the track-driven zero-mean W₀ part
+    let (locked, samples, mut random): (Vec<f64>, _, Vec<f64>) = match c.reference {
+        Some(r) => {
+            let mean0 = r.depth_m().iter().sum::<f64>() / n as f64;
+            let d = c
+                .wear
+                .depth_m()
+                .iter()
+                .zip(r.depth_m())
+                .map(|(a, b)| a - b + mean0)
+                .collect();
+            let samples = c
+                .wear
+                .revolution_samples()
+                .difference(&r.revolution_samples());
+            let rand0 = r.depth_m().iter().map(|v| v - mean0).collect();
+            (d, samples, rand0)
+        }
+        None => (
+            c.wear.depth_m().to_vec(),
+            Some(c.wear.revolution_samples()),
+            vec![0.0; n],
+        ),
+    };
+    let split = match samples {
+        Some(sm) if params.coherence_threshold > 0.0 => {
+            sm.split(&locked, c.wear.revolutions(), params.coherence_threshold)
+        }
+        _ => None,
+    };
+    match split {
+        Some(sp) => {
+            random
+                .iter_mut()
+                .zip(&sp.random_m)
+                .for_each(|(t, r)| *t += r);
+            ClassParts {
+                locked,
+                coherent: sp.coherent_m,
+                random,
+                samples: sp.revolutions,
+            }
+        }
+        None => ClassParts {
+            coherent: locked.clone(),
+            locked,
+            random,
+            samples: 0,
+        },
     }
-    if let Some(r) = reference {
-        if r.n_bins() != n {
-            return Err(PolygonError::GridMismatch {
-                expected: n,
-                found: r.n_bins(),
-            });
+}
+
+/// Eq. 10 over several speed classes of one iteration (an operation's speed distribution):
+/// each class contributes `k_i·Υ[coherent_i] + √k_i·Υ[random_i]` ([`apply_update_paired`] for
+/// one class), the classes being independent samples of the service. The report gives
+/// `k_scale = Σ k_i`, the smallest number of revolution samples over the classes, and the
+/// coherent share of the combined locked wear.
+pub fn apply_update_classes(
+    polygon: &mut WheelPolygon,
+    classes: &[ClassUpdate<'_>],
+    params: &EvolutionParams,
+    scratch: &mut Vec<f64>,
+) -> Result<UpdateReport, PolygonError> {
+    let n = polygon.n_points();
+    for c in classes {
+        for acc in std::iter::once(c.wear).chain(c.reference) {
+            if acc.n_bins() != n {
+                return Err(PolygonError::GridMismatch {
+                    expected: n,
+                    found: acc.n_bins(),
+                });
+            }
         }
     }
     let m = smoothing_bins(params.smoothing_window_m, polygon.bin_width_m());
     scratch.resize(3 * n, 0.0);
     let (change, rest) = scratch.split_at_mut(n);
-    let (next, random) = rest.split_at_mut(n);
-    // D = W − W₀ (or W), its per-revolution samples, and the track-driven zero-mean W₀ part
-    let (locked, samples, mut track_random): (Vec<f64>, _, Vec<f64>) = match reference {
-        Some(r) => {
-            let d: Vec<f64> = wear
-                .depth_m()
-                .iter()
-                .zip(r.depth_m())
-                .map(|(a, b)| a - b)
-                .collect();
-            let samples = wear
-                .revolution_samples()
-                .difference(&r.revolution_samples());
-            let mean0 = r.depth_m().iter().sum::<f64>() / n as f64;
-            let mut d = d;
-            d.iter_mut().for_each(|v| *v += mean0);
-            let rand0 = r.depth_m().iter().map(|v| v - mean0).collect();
-            (d, samples, rand0)
+    let (next, smoothed) = rest.split_at_mut(n);
+    change.iter_mut().for_each(|c| *c = 0.0);
+    let mut locked_sum = vec![0.0; n];
+    let mut coherent_sum = vec![0.0; n];
+    let mut samples = u32::MAX;
+    for c in classes {
+        let parts = class_parts(c, n, params);
+        samples = samples.min(parts.samples);
+        // coherent part × k, revolution-to-revolution scatter × √k (crate::coherence)
+        moving_average(&parts.coherent, m, smoothed);
+        change
+            .iter_mut()
+            .zip(smoothed.iter())
+            .for_each(|(o, v)| *o += c.k * v);
+        moving_average(&parts.random, m, smoothed);
+        let kr = c.k.sqrt();
+        change
+            .iter_mut()
+            .zip(smoothed.iter())
+            .for_each(|(o, v)| *o += kr * v);
+        for i in 0..n {
+            locked_sum[i] += c.k * parts.locked[i];
+            coherent_sum[i] += c.k * parts.coherent[i];
         }
-        None => (
-            wear.depth_m().to_vec(),
-            Some(wear.revolution_samples()),
-            vec![0.0; n],
-        ),
-    };
-    // coherent part × k, revolution-to-revolution scatter × √k (crate::coherence)
-    let split = match samples {
-        Some(sm) if params.coherence_threshold > 0.0 => {
-            sm.split(&locked, wear.revolutions(), params.coherence_threshold)
-        }
-        _ => None,
-    };
-    let (samples, coherent_fraction) = match &split {
-        Some(sp) => {
-            moving_average(&sp.coherent_m, m, change);
-            track_random
-                .iter_mut()
-                .zip(&sp.random_m)
-                .for_each(|(t, r)| *t += r);
-            (sp.revolutions, sp.coherent_fraction)
-        }
-        None => {
-            moving_average(&locked, m, change);
-            (0, 1.0)
-        }
-    };
-    moving_average(&track_random, m, random);
-    let k_random = k.sqrt();
-    let mut mean = 0.0;
-    for (c, r) in change.iter_mut().zip(random.iter()) {
-        *c = k * *c + k_random * r;
-        mean += *c;
     }
+    if samples == u32::MAX {
+        samples = 0;
+    }
+    let zero_mean_rms = |v: &[f64]| {
+        let mu = v.iter().sum::<f64>() / n as f64;
+        (v.iter().map(|x| (x - mu).powi(2)).sum::<f64>() / n as f64).sqrt()
+    };
+    let rl = zero_mean_rms(&locked_sum);
+    let coherent_fraction = if samples == 0 || rl == 0.0 {
+        1.0
+    } else {
+        zero_mean_rms(&coherent_sum) / rl
+    };
+    let mut mean = change.iter().sum::<f64>();
     mean /= n as f64;
     let mut max_abs: f64 = 0.0;
     for c in change.iter_mut() {
@@ -316,7 +389,7 @@ pub fn apply_update_paired(
     }
     polygon.set_samples(next)?;
     Ok(UpdateReport {
-        k_scale: k,
+        k_scale: classes.iter().map(|c| c.k).sum(),
         mean_radius_loss_m: mean,
         unbounded_change_max_um: max_abs * 1e6,
         change_max_um: factor * max_abs * 1e6,

@@ -9,7 +9,8 @@ use polywear_dynamics::coupled::{
     RailIrregularity, WheelStep, WheelSurface,
 };
 use polywear_evolution::{
-    wheel_index, EvolutionState, PassOutcome, WearAccumulator, WearPass, WheelPolygon,
+    wheel_index, EvolutionState, PassOutcome, SpeedClassWear, WearAccumulator, WearPass,
+    WheelPolygon,
 };
 use std::fmt::Write;
 
@@ -487,6 +488,7 @@ impl WearPass for WearRun {
             return Ok(PassOutcome {
                 wear,
                 reference_wear,
+                classes: Vec::new(),
                 simulated_distance_m: distance,
                 simulated_time_s: record.simulated_s_total,
                 record,
@@ -494,11 +496,10 @@ impl WearPass for WearRun {
         }
         // Several speed classes: k·w = (M/C) Σ_i m_i w̄_i, with w̄_i the depth per revolution
         // of class i. The combined accumulators (the wheels', and the round-wheel reference's
-        // when paired) hold Σ m_i w̄_i over one circumference. They carry no revolution
-        // samples, so the locked difference is scaled by k whole (no coherence split), and the
-        // reference's zero-mean part enters as a per-revolution mean: its √k scaling then
-        // underestimates the track-driven scatter by √(revolutions per class) — a small term
-        // either way (physics.md).
+        // when paired) hold Σ m_i w̄_i over one circumference, for information; the update
+        // uses every class's own accumulators (`classes`), each with k_i = m_i M / d_i, its
+        // revolution samples and its reference, so the split and the √k_i scaling are those
+        // of a single-speed pass, class by class.
         let zeros =
             || -> Vec<Vec<f64>> { polygons.iter().map(|p| vec![0.0; p.n_points()]).collect() };
         let mut per_rev = zeros();
@@ -507,6 +508,7 @@ impl WearPass for WearRun {
         let mut sim_s = 0.0;
         let mut wall_s = 0.0;
         let mut warnings = Vec::new();
+        let mut classes = Vec::with_capacity(self.systems.len());
         for (k, (speed, frac, sys)) in self.systems.iter_mut().enumerate() {
             let ((wear, distance, rec), refp) = paired_passes(
                 sys,
@@ -536,6 +538,12 @@ impl WearPass for WearRun {
                         *s += *frac * d / revs;
                     }
                 }
+                classes.push(SpeedClassWear {
+                    mileage_fraction: *frac,
+                    wear,
+                    reference_wear: None,
+                    simulated_distance_m: distance,
+                });
                 continue;
             };
             sim_s += r0.simulated_s_total;
@@ -553,6 +561,12 @@ impl WearPass for WearRun {
                     *s0 += *frac * d0 / revs;
                 }
             }
+            classes.push(SpeedClassWear {
+                mileage_fraction: *frac,
+                wear,
+                reference_wear: Some(w0),
+                simulated_distance_m: distance,
+            });
         }
         let to_acc = |sums: &[Vec<f64>]| -> Vec<WearAccumulator> {
             polygons
@@ -577,6 +591,7 @@ impl WearPass for WearRun {
         Ok(PassOutcome {
             wear,
             reference_wear,
+            classes,
             simulated_distance_m: c,
             simulated_time_s: sim_s,
             record,

@@ -76,16 +76,15 @@ fn different_speeds_give_a_different_update() {
     assert!(diff > 1e-12, "no difference {diff:e}");
 }
 
-/// With the paired update, a split over two equal speeds keeps the mean loss and scales the
-/// track-driven part as a per-revolution mean over the classes (run.rs): on a round wheel on a
-/// smooth track the locked difference is exactly zero, so both polygons change only by the
-/// track-driven part, √(M/d)·Z for the single speed and √(M/C)·Z·C/d for the split, a ratio
-/// √(C/d) = 1/√(revolutions rolled). With one revolution per pass the wheel rolls the vehicle's
-/// distance to within the longitudinal creepage and the spin perturbation (≤ 1e-3), so the
-/// ratio is 1 within 1e-3; a weighting by √(mileage share) instead (1.38) or a missing
-/// reference (0) fails by far.
+/// With the paired update every speed class is updated with its own k_i = m_i M / d_i, its
+/// own revolution samples and reference (independent samples of the service). On a round wheel
+/// on a smooth track the locked difference is exactly zero, so both polygons change only by the
+/// track-driven part: √k·Z for the single speed, Σ √(m_i)·√k·Z for two classes at the same
+/// speed, whose passes are identical and therefore add coherently: (√0.3 + √0.7) = 1.3837 times
+/// the single speed's, to 1e-9 (only the order of the sums differs). Weighting the classes by
+/// m_i (1.0) or a missing reference (0) fails by far.
 #[test]
-fn paired_split_scales_the_track_driven_part_per_revolution() {
+fn paired_classes_scale_the_track_driven_part_by_sqrt_k_each() {
     let round = ["wheel.initial.kind=\"round\""];
     let single = final_polygon(&round);
     let split = final_polygon(&[
@@ -98,5 +97,9 @@ fn paired_split_scales_the_track_driven_part_per_revolution() {
     };
     let (a, b) = (dev(&single), dev(&split));
     assert!(a > 0.0, "no track-driven part on a smooth track (sleepers)");
-    assert!((b / a - 1.0).abs() < 1e-3, "{b:e} / {a:e}");
+    let expect = 0.3f64.sqrt() + 0.7f64.sqrt();
+    assert!(
+        (b / a / expect - 1.0).abs() < 1e-9,
+        "{b:e} / {a:e} vs {expect}"
+    );
 }
