@@ -46,6 +46,29 @@ fn bench(c: &mut Criterion) {
             apply_update(&mut p, &acc, 1e4, &params, &mut scratch).unwrap()
         })
     });
+    // a 10-revolution pass (the default) at 70 km/h, Δt = 5e-5 s, and its round-wheel twin
+    let pass = |phase: f64| {
+        let mut acc = WearAccumulator::for_polygon(&wheel);
+        let ds = 19.44 * 5e-5;
+        let steps = (10.0 * circ / ds) as usize;
+        for k in 0..steps {
+            let s = (k as f64 * ds) % circ;
+            acc.add(s, ds, 1e-11 * (1.0 + 0.3 * (k as f64 * 0.01 + phase).sin()));
+        }
+        acc
+    };
+    let (w, w0) = (pass(0.0), pass(1.0));
+    c.bench_function(
+        "apply_update_paired (one wheel, 10 revolutions, split)",
+        |b| {
+            let params = EvolutionParams::default();
+            let mut scratch = Vec::new();
+            b.iter(|| {
+                let mut p = wheel.clone();
+                apply_update_paired(&mut p, &w, Some(&w0), 5e4, &params, &mut scratch).unwrap()
+            })
+        },
+    );
     c.bench_function("spectrum (4096 points, 40 orders, planned)", |b| {
         let mut an = HarmonicAnalyser::new(DEFAULT_GRID_POINTS);
         b.iter(|| an.analyse(black_box(&wheel), 40).unwrap())
