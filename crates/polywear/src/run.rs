@@ -774,4 +774,45 @@ mod tests {
         assert_eq!(wrap(-1e-18, 3.927), 0.0);
         assert!((wrap(4.0, 3.927) - 0.073).abs() < 1e-12);
     }
+
+    /// The round-wheel reference pass on its own thread gives exactly (bit for bit) the wear
+    /// of running it on the main system after the main pass: both are deterministic functions
+    /// of the surfaces on identically built systems. Model-I, class 5 track, a 1-revolution
+    /// pass after 3 m of settling (small but with irregularity and flange contacts).
+    #[test]
+    fn threaded_reference_pass_is_bit_identical_to_sequential() {
+        let o: Vec<String> = [
+            "model.flexibility=\"I\"",
+            "evolution.pass_revolutions=1",
+            "evolution.settling_distance_m=3.0",
+        ]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+        let loaded = crate::source::load_scenario("paper-flat-model-i", &o).unwrap();
+        let state = initial_state(&loaded).unwrap();
+        let mut run = prepare(&loaded).unwrap();
+        let out = run.pass(1, &state.polygons).unwrap();
+        let threaded = out.reference_wear.expect("paired by default");
+        // sequential: the main system again, on round wheels, same phases (iteration 1 uses
+        // the scenario's own irregularity sample)
+        let c = state.polygons[0].circumference_m();
+        let offsets = wheel_phases_m(run.phase_seed, 1, 4, c, run.randomise_phase);
+        let round: Vec<WheelPolygon> = state
+            .polygons
+            .iter()
+            .map(|p| WheelPolygon::round(c, p.n_points()).unwrap())
+            .collect();
+        let (seq, _, _) =
+            one_pass(&mut run.systems[0].2, &round, &offsets, run.settle_s[0]).unwrap();
+        assert_eq!(threaded.len(), seq.len());
+        for (a, b) in threaded.iter().zip(&seq) {
+            assert!(a
+                .depth_m()
+                .iter()
+                .zip(b.depth_m())
+                .all(|(x, y)| x.to_bits() == y.to_bits()));
+        }
+        assert!(threaded[0].depth_m().iter().any(|d| *d > 0.0));
+    }
 }
