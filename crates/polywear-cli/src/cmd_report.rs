@@ -344,9 +344,59 @@ fn report_html(
         }
         h.push_str("</table>\n");
     }
+    update_table(&mut h, dir);
     if let Ok(s) = std::fs::read_to_string(dir.join("scenario.resolved.toml")) {
         let _ = writeln!(h, "<h2>Resolved scenario</h2><pre>{}</pre>", esc(&s));
     }
     h.push_str("</body></html>\n");
     h
+}
+
+/// The wear update of every iteration (`iterations/NNN/update.json`), over the 8 wheels: k,
+/// the largest change applied, whether the bound bound, the revolutions sampled and the range
+/// of the coherent share (physics.md, "Scaling a short pass without scaling its noise").
+fn update_table(h: &mut String, dir: &Path) {
+    let mut rows = Vec::new();
+    for (i, d) in iteration_dirs(dir) {
+        let Ok(text) = std::fs::read_to_string(d.join("update.json")) else {
+            continue;
+        };
+        let Ok(v) = serde_json::from_str::<serde_json::Value>(&text) else {
+            continue;
+        };
+        let Some(wheels) = v["wheels"].as_array() else {
+            continue;
+        };
+        let f = |w: &serde_json::Value, k: &str| w[k].as_f64().unwrap_or(f64::NAN);
+        let k = wheels.first().map(|w| f(w, "k_scale")).unwrap_or(f64::NAN);
+        let change = wheels
+            .iter()
+            .map(|w| f(w, "change_max_um"))
+            .fold(0.0, f64::max);
+        let bound = wheels
+            .iter()
+            .any(|w| w["bound_binding"].as_bool() == Some(true));
+        let revs = wheels
+            .iter()
+            .map(|w| w["revolution_samples"].as_u64().unwrap_or(0))
+            .min()
+            .unwrap_or(0);
+        let coh = wheels.iter().map(|w| f(w, "coherent_fraction"));
+        let (lo, hi) = coh.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), c| {
+            (a.min(c), b.max(c))
+        });
+        rows.push((i, k, change, bound, revs, lo, hi));
+    }
+    if rows.is_empty() {
+        return;
+    }
+    h.push_str("<h2>Wear update per iteration</h2><table><tr><th>iteration</th><th>k</th><th>largest change (µm, all wheels)</th><th>bounded</th><th>revolutions sampled</th><th>coherent share (min–max over wheels)</th></tr>");
+    for (i, k, change, bound, revs, lo, hi) in rows {
+        let _ = write!(
+            h,
+            "<tr><td>{i}</td><td>{k:.3e}</td><td>{change:.3}</td><td>{}</td><td>{revs}</td><td>{lo:.3}–{hi:.3}</td></tr>",
+            if bound { "yes" } else { "no" }
+        );
+    }
+    h.push_str("</table>\n");
 }

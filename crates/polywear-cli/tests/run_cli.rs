@@ -58,6 +58,15 @@ fn run_writes_every_contract_file_and_a_killed_run_resumes_to_the_same_bits() {
     }
     assert_eq!(m["status"], "complete");
     assert_eq!(m["iterations_done"], 3);
+    // `polywear report` (the run itself wrote no plots) shows the wear update per iteration
+    pw().args(["report", full.to_str().unwrap()])
+        .assert()
+        .success();
+    let report = read(&full.join("report.html"));
+    assert!(
+        report.contains("Wear update per iteration") && report.contains("<td>3</td>"),
+        "report.html lacks the update table"
+    );
     let evo = read(&full.join("evolution.csv"));
     let mut lines = evo.lines();
     assert_eq!(
