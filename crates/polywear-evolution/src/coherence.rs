@@ -67,8 +67,32 @@ pub struct CoherenceSplit {
     pub random_m: Vec<f64>,
     /// Revolutions whose scatter was measured.
     pub revolutions: u32,
-    /// rms of the zero-mean coherent part / rms of the zero-mean total (1 = all coherent).
-    pub coherent_fraction: f64,
+}
+
+impl CoherenceSplit {
+    /// rms of the zero-mean coherent part / rms of the zero-mean total (1 = all coherent;
+    /// 1 for a uniform total).
+    pub fn coherent_fraction(&self) -> f64 {
+        let total: Vec<f64> = self
+            .coherent_m
+            .iter()
+            .zip(&self.random_m)
+            .map(|(c, r)| c + r)
+            .collect();
+        let rt = zero_mean_rms(&total);
+        if rt > 0.0 {
+            zero_mean_rms(&self.coherent_m) / rt
+        } else {
+            1.0
+        }
+    }
+}
+
+/// rms of `v` about its mean.
+pub(crate) fn zero_mean_rms(v: &[f64]) -> f64 {
+    let n = v.len().max(1) as f64;
+    let mu = v.iter().sum::<f64>() / n;
+    (v.iter().map(|x| (x - mu).powi(2)).sum::<f64>() / n).sqrt()
 }
 
 impl RevolutionSamples {
@@ -209,23 +233,10 @@ impl RevolutionSamples {
             rand[k] = spec[k] * (1.0 - g);
             spec[k] *= g;
         }
-        let coherent_m = inverse(&mut spec, n);
-        let random_m = inverse(&mut rand, n);
-        let mean_total = total_m.iter().sum::<f64>() / n as f64;
-        let mean_coh = coherent_m.iter().sum::<f64>() / n as f64;
-        let rms =
-            |v: &[f64], m: f64| (v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / n as f64).sqrt();
-        let rt = rms(total_m, mean_total);
-        let coherent_fraction = if rt > 0.0 {
-            rms(&coherent_m, mean_coh) / rt
-        } else {
-            1.0
-        };
         Some(CoherenceSplit {
-            coherent_m,
-            random_m,
+            coherent_m: inverse(&mut spec, n),
+            random_m: inverse(&mut rand, n),
             revolutions: self.revolutions(),
-            coherent_fraction,
         })
     }
 }
@@ -328,7 +339,7 @@ mod tests {
             assert!((c - t).abs() < 1e-12 * 4e-9);
             assert!(r.abs() < 1e-12 * 4e-9);
         }
-        assert!((sp.coherent_fraction - 1.0).abs() < 1e-9);
+        assert!((sp.coherent_fraction() - 1.0).abs() < 1e-9);
     }
 
     /// Pure noise (independent uniform depth per bin and revolution, R = 20): the coherent
@@ -350,7 +361,7 @@ mod tests {
             total.iter_mut().zip(&rev).for_each(|(t, v)| *t += v);
         }
         let sp = st.split(&total, revs as f64, 3.0).unwrap();
-        assert!(sp.coherent_fraction < 0.05, "{}", sp.coherent_fraction);
+        assert!(sp.coherent_fraction() < 0.05, "{}", sp.coherent_fraction());
         assert_eq!(sp.revolutions, 20);
     }
 

@@ -24,8 +24,8 @@ pub struct PassOutcome<R = ()> {
     /// Anything else the caller wants handed to the observer (channels, statistics).
     pub record: R,
     /// When the pass ran several speed classes (an operation's speed distribution): each
-    /// class's own wear, used for the update instead of `wear`/`reference_wear` (which then
-    /// hold the classes combined per revolution, for information). Empty for one speed.
+    /// class's own wear, used for the update instead of `wear`, `reference_wear` and
+    /// `simulated_distance_m` (which are then not read). Empty for one speed.
     pub classes: Vec<SpeedClassWear>,
 }
 
@@ -205,113 +205,58 @@ where
             .pass(iteration, &state.polygons)
             .map_err(|source| EvolutionError::Pass { iteration, source })?;
         let invalid = |reason: String| EvolutionError::InvalidOutcome { iteration, reason };
-        if outcome.wear.len() != state.polygons.len() {
-            return Err(invalid(format!(
-                "{} wear accumulators for {} wheels",
-                outcome.wear.len(),
-                state.polygons.len()
-            )));
-        }
-        let d = outcome.simulated_distance_m;
-        if !(d.is_finite() && d > 0.0) {
-            return Err(invalid(format!(
-                "simulated distance {d} m: must be finite and > 0"
-            )));
-        }
-        for (w, (acc, poly)) in outcome.wear.iter().zip(&state.polygons).enumerate() {
-            if acc.n_bins() != poly.n_points() {
-                return Err(invalid(format!(
-                    "wheel {}: {} wear bins for a grid of {}",
-                    crate::wheel_name(w),
-                    acc.n_bins(),
-                    poly.n_points()
-                )));
-            }
-            if acc.rejected_steps() > 0 {
-                return Err(invalid(format!(
-                    "wheel {}: {} time steps had a non-finite or negative wear depth",
-                    crate::wheel_name(w),
-                    acc.rejected_steps()
-                )));
-            }
-            if let Some(v) = acc.depth_m().iter().find(|v| !v.is_finite() || **v < 0.0) {
-                return Err(invalid(format!(
-                    "wheel {}: accumulated depth {v}",
-                    crate::wheel_name(w)
-                )));
-            }
-        }
-        if let Some(refs) = &outcome.reference_wear {
-            if refs.len() != outcome.wear.len() {
-                return Err(invalid(format!(
-                    "{} reference wear accumulators for {} wheels",
-                    refs.len(),
-                    outcome.wear.len()
-                )));
-            }
-            if let Some((w, _)) = refs.iter().enumerate().find(|(_, a)| {
-                a.rejected_steps() > 0 || a.depth_m().iter().any(|v| !v.is_finite() || *v < 0.0)
-            }) {
-                return Err(invalid(format!(
-                    "wheel {}: the round-wheel reference pass has non-finite or negative wear",
-                    crate::wheel_name(w)
-                )));
-            }
-        }
-        for (i, cl) in outcome.classes.iter().enumerate() {
-            let dc = cl.simulated_distance_m;
-            let ok_refs = cl
-                .reference_wear
-                .as_ref()
-                .is_none_or(|r| r.len() == state.polygons.len());
-            let distance_ok = dc.is_finite() && dc > 0.0;
-            let share_ok = cl.mileage_fraction > 0.0 && cl.mileage_fraction <= 1.0;
-            if cl.wear.len() != state.polygons.len() || !ok_refs || !distance_ok || !share_ok {
-                return Err(invalid(format!(
-                    "speed class {i}: {} wheels, distance {dc} m, share {}",
-                    cl.wear.len(),
-                    cl.mileage_fraction
-                )));
-            }
-            let bad = cl
-                .wear
+        // one speed, or every class of a speed distribution: (share, wear, reference, distance)
+        let classes: Vec<(
+            f64,
+            &Vec<WearAccumulator>,
+            Option<&Vec<WearAccumulator>>,
+            f64,
+        )> = if outcome.classes.is_empty() {
+            vec![(
+                1.0,
+                &outcome.wear,
+                outcome.reference_wear.as_ref(),
+                outcome.simulated_distance_m,
+            )]
+        } else {
+            outcome
+                .classes
                 .iter()
-                .chain(cl.reference_wear.iter().flatten())
-                .any(|a| {
-                    a.rejected_steps() > 0 || a.depth_m().iter().any(|v| !v.is_finite() || *v < 0.0)
-                });
-            if bad {
-                return Err(invalid(format!(
-                    "speed class {i}: non-finite or negative wear"
-                )));
-            }
-        }
-        let k = params.mileage_per_iteration_m() / d;
-        let mut wheels = Vec::with_capacity(state.polygons.len());
-        for (w, (poly, acc)) in state.polygons.iter_mut().zip(&outcome.wear).enumerate() {
-            let classes: Vec<ClassUpdate<'_>> = if outcome.classes.is_empty() {
-                vec![ClassUpdate {
-                    k,
-                    wear: acc,
-                    reference: outcome.reference_wear.as_ref().map(|r| &r[w]),
-                }]
+                .map(|c| {
+                    (
+                        c.mileage_fraction,
+                        &c.wear,
+                        c.reference_wear.as_ref(),
+                        c.simulated_distance_m,
+                    )
+                })
+                .collect()
+        };
+        for (i, (share, wear, reference, d)) in classes.iter().enumerate() {
+            let label = if outcome.classes.is_empty() {
+                String::new()
             } else {
-                outcome
-                    .classes
-                    .iter()
-                    .map(|cl| ClassUpdate {
-                        k: cl.mileage_fraction * params.mileage_per_iteration_m()
-                            / cl.simulated_distance_m,
-                        wear: &cl.wear[w],
-                        reference: cl.reference_wear.as_ref().map(|r| &r[w]),
-                    })
-                    .collect()
+                format!("speed class {i}: ")
             };
-            let r = apply_update_classes(poly, &classes, params, &mut scratch)
+            check_class(*share, wear, *reference, *d, &state.polygons)
+                .map_err(|e| invalid(format!("{label}{e}")))?;
+        }
+        let mut wheels = Vec::with_capacity(state.polygons.len());
+        for (w, poly) in state.polygons.iter_mut().enumerate() {
+            let updates: Vec<ClassUpdate<'_>> = classes
+                .iter()
+                .map(|(share, wear, reference, d)| ClassUpdate {
+                    k: share * params.mileage_per_iteration_m() / d,
+                    wear: &wear[w],
+                    reference: reference.map(|r| &r[w]),
+                })
+                .collect();
+            let r = apply_update_classes(poly, &updates, params, &mut scratch)
                 .map_err(|e| invalid(format!("wheel {}: {e}", crate::wheel_name(w))))?;
             state.mean_radius_loss_m[w] += r.mean_radius_loss_m;
             wheels.push(r);
         }
+        let d: f64 = classes.iter().map(|c| c.3).sum();
         state.iteration = iteration;
         state.mileage_km = iteration as f64 * params.mileage_per_iteration_km;
         state.simulated_time_s += outcome.simulated_time_s;
@@ -326,6 +271,57 @@ where
             .map_err(|source| EvolutionError::Observer { iteration, source })?;
     }
     Ok(state)
+}
+
+/// Check one speed class of an outcome: its share, one accumulator per wheel on the wheel's
+/// grid (and as many for the reference), finite non-negative wear, no rejected steps, a
+/// positive distance.
+fn check_class(
+    share: f64,
+    wear: &[WearAccumulator],
+    reference: Option<&Vec<WearAccumulator>>,
+    distance_m: f64,
+    polygons: &[WheelPolygon],
+) -> Result<(), String> {
+    if !(share > 0.0 && share <= 1.0) {
+        return Err(format!("mileage share {share}: must be in (0, 1]"));
+    }
+    if !(distance_m.is_finite() && distance_m > 0.0) {
+        return Err(format!(
+            "simulated distance {distance_m} m: must be finite and > 0"
+        ));
+    }
+    for (what, accs) in
+        std::iter::once(("", wear)).chain(reference.map(|r| ("round-wheel reference: ", &r[..])))
+    {
+        if accs.len() != polygons.len() {
+            return Err(format!(
+                "{what}{} wear accumulators for {} wheels",
+                accs.len(),
+                polygons.len()
+            ));
+        }
+        for (w, (acc, poly)) in accs.iter().zip(polygons).enumerate() {
+            let name = crate::wheel_name(w);
+            if acc.n_bins() != poly.n_points() {
+                return Err(format!(
+                    "{what}wheel {name}: {} wear bins for a grid of {}",
+                    acc.n_bins(),
+                    poly.n_points()
+                ));
+            }
+            if acc.rejected_steps() > 0 {
+                return Err(format!(
+                    "{what}wheel {name}: {} time steps had a non-finite or negative wear depth",
+                    acc.rejected_steps()
+                ));
+            }
+            if let Some(v) = acc.depth_m().iter().find(|v| !v.is_finite() || **v < 0.0) {
+                return Err(format!("{what}wheel {name}: accumulated depth {v}"));
+            }
+        }
+    }
+    Ok(())
 }
 
 #[cfg(test)]

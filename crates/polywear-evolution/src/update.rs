@@ -3,6 +3,7 @@
 use polywear_common::{check_positive, check_range, ParamError};
 use serde::{Deserialize, Serialize};
 
+use crate::coherence::zero_mean_rms;
 use crate::error::PolygonError;
 use crate::polygon::WheelPolygon;
 use crate::wear::WearAccumulator;
@@ -360,10 +361,6 @@ pub fn apply_update_classes(
     if samples == u32::MAX {
         samples = 0;
     }
-    let zero_mean_rms = |v: &[f64]| {
-        let mu = v.iter().sum::<f64>() / n as f64;
-        (v.iter().map(|x| (x - mu).powi(2)).sum::<f64>() / n as f64).sqrt()
-    };
     let rl = zero_mean_rms(&locked_sum);
     let coherent_fraction = if samples == 0 || rl == 0.0 {
         1.0

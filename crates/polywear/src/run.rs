@@ -377,6 +377,8 @@ pub struct WearRun {
     /// The systems of the round-wheel reference passes (one per speed class when paired),
     /// run on a second thread beside the main pass.
     reference_systems: Vec<CoupledSystem>,
+    /// Round wheels on the polygons' grid, for the reference pass (built on the first pass).
+    round: Vec<WheelPolygon>,
 }
 
 /// The pass on the current wheels and, when `reference` is given, the same pass on round
@@ -458,21 +460,20 @@ impl WearPass for WearRun {
             c,
             self.randomise_phase,
         );
-        let round: Vec<WheelPolygon> = if self.paired {
-            polygons
+        // the round wheels of the reference pass: built once, on the polygons' grid
+        if self.paired && self.round.len() != polygons.len() {
+            self.round = polygons
                 .iter()
                 .map(|p| WheelPolygon::round(p.circumference_m(), p.n_points()))
                 .collect::<Result<_, _>>()
-                .map_err(|e| RunError::Compute(e.to_string()))?
-        } else {
-            Vec::new()
-        };
+                .map_err(|e| RunError::Compute(e.to_string()))?;
+        }
         if self.systems.len() == 1 {
             let ((wear, distance, mut record), refp) = paired_passes(
                 &mut self.systems[0].2,
                 self.reference_systems.first_mut(),
                 polygons,
-                &round,
+                &self.round,
                 &offsets,
                 self.settle_s[0],
             )?;
@@ -494,16 +495,9 @@ impl WearPass for WearRun {
                 record,
             });
         }
-        // Several speed classes: k·w = (M/C) Σ_i m_i w̄_i, with w̄_i the depth per revolution
-        // of class i. The combined accumulators (the wheels', and the round-wheel reference's
-        // when paired) hold Σ m_i w̄_i over one circumference, for information; the update
-        // uses every class's own accumulators (`classes`), each with k_i = m_i M / d_i, its
-        // revolution samples and its reference, so the split and the √k_i scaling are those
-        // of a single-speed pass, class by class.
-        let zeros =
-            || -> Vec<Vec<f64>> { polygons.iter().map(|p| vec![0.0; p.n_points()]).collect() };
-        let mut per_rev = zeros();
-        let mut per_rev_ref = zeros();
+        // Several speed classes: every class's own accumulators go to the update (`classes`),
+        // each with k_i = m_i M / d_i, its revolution samples and its reference, so the split
+        // and the √k_i scaling are those of a single-speed pass, class by class.
         let mut record: Option<PassRecord> = None;
         let mut sim_s = 0.0;
         let mut wall_s = 0.0;
@@ -514,7 +508,7 @@ impl WearPass for WearRun {
                 sys,
                 self.reference_systems.get_mut(k),
                 polygons,
-                &round,
+                &self.round,
                 &offsets,
                 self.settle_s[k],
             )?;
@@ -523,76 +517,33 @@ impl WearPass for WearRun {
                     "the pass at {speed} km/h rolled no distance"
                 )));
             }
-            // Depth per revolution of the vehicle's distance (the same definition of k as a
-            // single-speed pass: k = M / distance).
-            let revs = distance / c;
             sim_s += rec.simulated_s_total;
             wall_s += rec.wall_s;
             warnings.extend(rec.warnings.iter().map(|w| format!("{speed} km/h: {w}")));
             if record.is_none() {
                 record = Some(rec);
             }
-            let Some((w0, _, r0)) = refp else {
-                for (acc, sum) in wear.iter().zip(per_rev.iter_mut()) {
-                    for (s, d) in sum.iter_mut().zip(acc.depth_m()) {
-                        *s += *frac * d / revs;
-                    }
-                }
-                classes.push(SpeedClassWear {
-                    mileage_fraction: *frac,
-                    wear,
-                    reference_wear: None,
-                    simulated_distance_m: distance,
-                });
-                continue;
-            };
-            sim_s += r0.simulated_s_total;
-            for ((acc, acc0), (sum, sum0)) in wear
-                .iter()
-                .zip(&w0)
-                .zip(per_rev.iter_mut().zip(per_rev_ref.iter_mut()))
-            {
-                for ((s, s0), (d, d0)) in sum
-                    .iter_mut()
-                    .zip(sum0.iter_mut())
-                    .zip(acc.depth_m().iter().zip(acc0.depth_m()))
-                {
-                    *s += *frac * d / revs;
-                    *s0 += *frac * d0 / revs;
-                }
-            }
+            let reference_wear = refp.map(|(w0, _, r0)| {
+                sim_s += r0.simulated_s_total;
+                w0
+            });
             classes.push(SpeedClassWear {
                 mileage_fraction: *frac,
                 wear,
-                reference_wear: Some(w0),
+                reference_wear,
                 simulated_distance_m: distance,
             });
         }
-        let to_acc = |sums: &[Vec<f64>]| -> Vec<WearAccumulator> {
-            polygons
-                .iter()
-                .zip(sums)
-                .map(|(p, d)| {
-                    let mut acc = WearAccumulator::for_polygon(p);
-                    let w = p.bin_width_m();
-                    for (i, v) in d.iter().enumerate() {
-                        acc.add(i as f64 * w - 0.5 * w, w, *v);
-                    }
-                    acc
-                })
-                .collect()
-        };
-        let wear = to_acc(&per_rev);
-        let reference_wear = self.paired.then(|| to_acc(&per_rev_ref));
         let mut record = record.unwrap_or_default();
         record.simulated_s_total = sim_s;
         record.wall_s = wall_s;
         record.warnings = warnings;
+        let total_distance_m = classes.iter().map(|c| c.simulated_distance_m).sum();
         Ok(PassOutcome {
-            wear,
-            reference_wear,
+            wear: Vec::new(),
+            reference_wear: None,
             classes,
-            simulated_distance_m: c,
+            simulated_distance_m: total_distance_m,
             simulated_time_s: sim_s,
             record,
         })
@@ -640,6 +591,7 @@ pub fn prepare(loaded: &LoadedScenario) -> Result<WearRun, RunError> {
         vary_track: loaded.scenario.simulation.vary_track_per_iteration,
         paired: loaded.scenario.evolution.paired_round_pass,
         reference_systems,
+        round: Vec::new(),
         phase_seed: loaded.scenario.track.irregularity_seed,
         randomise_phase: loaded.scenario.simulation.randomise_wheel_phase,
     })
