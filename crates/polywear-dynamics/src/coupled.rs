@@ -592,13 +592,17 @@ fn band_wear(
     strip_y_sign: f64,
     cos_gamma: f64,
 ) -> (f64, f64) {
+    let whole_patch = options.tread_band_half_width_m.is_infinite();
     let pw = patch_wear(
         fields,
         creepage,
         &options.wear_law,
         STEEL_DENSITY_KG_M3,
-        Some(strip_depth_m),
+        (!whole_patch).then_some(&mut *strip_depth_m),
     );
+    if whole_patch {
+        return (pw.depth_per_pass_m, pw.wear_number_n);
+    }
     let d = tread_band_depth(
         &pw,
         fields,
