@@ -364,17 +364,20 @@ pub struct PassOptions {
     /// Wear law.
     pub wear_law: WearLaw,
     /// Cut-off of a first-order low-pass filter applied to the rail's lateral and
-    /// longitudinal velocities at the contact where they enter the creepages, Hz (0 = no filter). Default 100.
-    /// Why: the lateral creep force acts as a damper of f₂₂/V ≈ 5e5 N s/m on the rail head,
-    /// whose local lateral/torsional modal mass with modes to kilohertz is a few kg; an
-    /// explicit step then needs Δt < m/c ≈ 1e-5 s (measured: at Δt = 1e-4 s the lateral
-    /// creepage of a round wheel on a smooth track locks into a 1e-2 limit cycle without the
-    /// filter or with a 500 Hz one; 100 Hz is stable, η ≈ 3e-6). The filter keeps the rail's
-    /// low-frequency motion in the creepage and removes the numerically unstable loop; it
-    /// attenuates the rail's contribution in the 80–130 Hz band (gain 0.6 and 52° lag at
-    /// 130 Hz). An approximation, stated as such; the proper fix is a local implicit
-    /// creep-force update.
+    /// longitudinal velocities at the contact where they enter the creepages, Hz (0 = no
+    /// filter). Default 0: the rail's velocity enters unfiltered and the creep force's
+    /// damping of the rail head is made stable by the implicit correction
+    /// (`implicit_rail_creep`). The filter is the former stabiliser, kept for comparison:
+    /// with it (> 0) the correction is not applied. It attenuates the rail's contribution
+    /// above the cut-off (at 100 Hz: gain 0.61 and 52° lag at 130 Hz).
     pub rail_lateral_velocity_filter_hz: f64,
+    /// Treat the creep force's damping of the rail head implicitly (see
+    /// `CoupledSystem::implicit_creep_correction` and the crate docs). Default true.
+    /// Without it (and without the filter) the explicit loop is unstable: the creep force
+    /// acts as a damper c = f₂₂/V ≈ 5e5 N s/m on a rail-head point whose modal mass with
+    /// modes to kilohertz is a few kg, and an explicit step needs Δt < 2m/c (measured at
+    /// Δt = 1e-4 s: a limit cycle of the lateral creepage at the Nyquist frequency).
+    pub implicit_rail_creep: bool,
     /// Normal contact model. `Hertz` on the contact point's curvatures (lateral curvature
     /// floored, see [`ProfileContact`]); `KikPiotrowski` / `MkpYaw` on the profile gap
     /// ([`ContactGeometrySource::gap_samples`]; the lateral-curvature floor is then not
@@ -411,7 +414,8 @@ impl Default for PassOptions {
             rail_contact_height_m: 0.1,
             circumference_m: 3.927,
             wear_law: WearLaw::default(),
-            rail_lateral_velocity_filter_hz: 100.0,
+            rail_lateral_velocity_filter_hz: 0.0,
+            implicit_rail_creep: true,
             normal_model: NormalModel::Hertz,
             tangential_model: TangentialModel::Fastsim,
             tread_band_half_width_m: f64::INFINITY,
@@ -540,6 +544,29 @@ pub struct PassSummary {
     pub mean_normal_force_n: Vec<[f64; 2]>,
     /// Steps with at least one wheel out of contact.
     pub loss_of_contact_steps: u64,
+}
+
+/// One contact's linearised creep damping on the rail head, kept by `contact_forces` for
+/// the implicit correction ([`CoupledSystem::implicit_creep_correction`]).
+#[derive(Clone, Copy, Debug, Default)]
+struct CreepLink {
+    /// False when the wheel is out of contact (or the rail-velocity filter is used).
+    active: bool,
+    /// 0 = left, 1 = right.
+    side: usize,
+    x_m: f64,
+    /// Contact point on the wheel (lateral offset from the rolling circle), m.
+    offset: [f64; 3],
+    /// ∂F/∂u of the longitudinal creep force on the rail with respect to the rail's
+    /// longitudinal velocity at the contact (sign reversed), N s/m.
+    c_x: f64,
+    /// The same along the contact tangent t = (0, cos γ, σ sin γ), N s/m.
+    c_t: f64,
+    cos_g: f64,
+    /// σ sin γ.
+    sin_g: f64,
+    /// Moment arm of a force along t about the rail's torsion axis, σ y_c sin γ − h cos γ, m.
+    lever_m: f64,
 }
 
 /// Per-wheel contact state of the last evaluation.
@@ -671,6 +698,14 @@ pub struct CoupledSystem {
     rail_vy_filtered: Vec<f64>,
     rail_vx_filtered: Vec<f64>,
     update_filters: bool,
+    /// Per wheel: the creep damping of the last evaluation (implicit rail-head creep).
+    creep_links: Vec<CreepLink>,
+    /// Per wheel: the rail's corrected acceleration at the contact of the last evaluation,
+    /// `[x, along t]`, m/s² (the a_{n−1} term of the next velocity update).
+    creep_prev_acc: Vec<[f64; 2]>,
+    /// The velocity-update coefficients (c_a, c_p) of the accelerations being computed.
+    velocity_coefficients: (f64, f64),
+    correction_loads: Vec<RailLoad>,
     /// Per wheel: curvatures (A, B) and the Hertz semi-axes (a, b) at 1 N.
     hertz_cache: Vec<(f64, f64, f64, f64)>,
     hertz_table: crate::hertz_table::HertzTable,
@@ -764,6 +799,10 @@ impl CoupledSystem {
             hertz_table: crate::hertz_table::HertzTable::new(),
             rail_point_mass_kg: 30.0,
             update_filters: true,
+            creep_links: vec![CreepLink::default(); 2 * n_w],
+            creep_prev_acc: vec![[0.0; 2]; 2 * n_w],
+            velocity_coefficients: (options.time_step_s, 0.0),
+            correction_loads: Vec::with_capacity(2 * n_w),
             options,
         };
         sys.resolve_channels()?;
@@ -1098,6 +1137,9 @@ impl CoupledSystem {
                 let mut fx = 0.0;
                 let mut fy = 0.0;
                 let mut mz = 0.0;
+                // linear creep coefficients G a b C11, G a b C22 and the linear force's
+                // magnitude, summed over the patches (for the implicit rail-head creep)
+                let mut lin = [0.0; 3];
                 let mut wear_depth = 0.0;
                 let mut wear_number = 0.0;
                 let input = TangentialInput {
@@ -1128,6 +1170,14 @@ impl CoupledSystem {
                         fx += res.fx_n;
                         fy += res.fy_n;
                         mz += res.mz_nm;
+                        let l = linear_creep(
+                            self.material.shear_modulus_pa,
+                            patch.equivalent_a_m,
+                            patch.equivalent_b_m,
+                            &res.kalker,
+                            [xi, eta, phi],
+                        );
+                        (0..3).for_each(|j| lin[j] += l[j]);
                         if self.compute_wear {
                             let (d, wn) = band_wear(
                                 fields,
@@ -1182,6 +1232,13 @@ impl CoupledSystem {
                     fx = res.fx_n;
                     fy = res.fy_n;
                     mz = res.mz_nm;
+                    lin = linear_creep(
+                        self.material.shear_modulus_pa,
+                        a_m,
+                        b_m,
+                        &res.kalker,
+                        [xi, eta, phi],
+                    );
                     if self.compute_wear {
                         (wear_depth, wear_number) = band_wear(
                             fields,
@@ -1203,6 +1260,27 @@ impl CoupledSystem {
                 let m = [0.0, -sg * sgam * mz, cgam * mz];
                 self.vehicle
                     .generalized_force_at(w, point, offset, f, m, &mut self.f_ext);
+                // the secant of the saturated force over the linear one scales the linear
+                // coefficients (1 in the linear regime, → 0 in full slip)
+                let t_force = fx.hypot(fy);
+                let sat = if lin[2] > 0.0 {
+                    (t_force / lin[2]).min(1.0)
+                } else {
+                    1.0
+                };
+                self.creep_links[wi] = CreepLink {
+                    active: normal > 0.0
+                        && self.rail_filter_alpha >= 1.0
+                        && self.options.implicit_rail_creep,
+                    side: i,
+                    x_m: x_w,
+                    offset,
+                    c_x: sat * lin[0] / v_nom,
+                    c_t: sat * lin[1] / v_nom,
+                    cos_g: cgam,
+                    sin_g: sg * sgam,
+                    lever_m: sg * cp.rail_lateral_offset_m * sgam - h_rail * cgam,
+                };
                 let fr = [-f[0], -f[1], -f[2]];
                 // moment about the rail's torsion axis of the force at the contact point
                 // (lateral offset y_c, height h above the axis): (r × F)_x = y_c F_z − h F_y
@@ -1229,6 +1307,70 @@ impl CoupledSystem {
             }
         }
         Ok(())
+    }
+
+    /// Implicit rail-head creep damping (called after the track's accelerations, before
+    /// the vehicle's). The creep force acts on the rail head as a damper `c = ∂F/∂η / V`
+    /// (≈ 5e5 N s/m laterally) on a point whose modal mass with modes to kilohertz is a few
+    /// kg: explicitly that loop needs Δt < 2m/c. Here the force on the rail uses the rail's
+    /// velocity at the END of the step, `F = F_n − c (u_{n+1} − u_n)` (backward Euler in
+    /// that one term): with `u_{n+1} − u_n = c_a a_n − c_p a_{n−1}` (Zhai's velocity update
+    /// projected on the contact direction, a_n including the correction) and the rail's
+    /// inverse point mass `m⁻¹ = ΦᵀM⁻¹Φ`, the increment is
+    /// `Δ = Δ* / (1 + c_a c m⁻¹)` with Δ* the explicit prediction, and the correction
+    /// `−c Δ` is applied to the rail (and its reaction to the wheel) along the contact
+    /// tangent and along x. Rank one per contact and direction (the contacts' mutual
+    /// point receptances are neglected: the modal sums decay within centimetres). As
+    /// Δt → 0 the correction vanishes (consistent for any c); a steady creep force is not
+    /// changed (Δ* = 0). `c` is Kalker's linear coefficient scaled by the secant
+    /// saturation of the contact's force.
+    fn implicit_creep_correction(&mut self, xt: &[f64], at: &mut [f64]) {
+        let (c_a, c_p) = self.velocity_coefficients;
+        self.correction_loads.clear();
+        for wi in 0..self.creep_links.len() {
+            let l = self.creep_links[wi];
+            if !l.active {
+                continue;
+            }
+            let side = Side::BOTH[l.side];
+            let rp = self.track.rail_point(xt, at, wi, side, l.x_m);
+            let a_x = rp.vx_m_s;
+            let a_t = l.cos_g * rp.vy_m_s + l.sin_g * rp.vz_m_s + l.lever_m * rp.roll_rate_rad_s;
+            let im = self.track.point_inverse_mass(wi, side, l.x_m);
+            let m_inv_x = im[0];
+            let m_inv_t = l.cos_g * l.cos_g * im[1]
+                + l.sin_g * l.sin_g * im[2]
+                + l.lever_m * l.lever_m * im[3];
+            let prev = self.creep_prev_acc[wi];
+            let d_x = (c_a * a_x - c_p * prev[0]) / (1.0 + c_a * l.c_x * m_inv_x);
+            let d_t = (c_a * a_t - c_p * prev[1]) / (1.0 + c_a * l.c_t * m_inv_t);
+            let df_x = -l.c_x * d_x;
+            let df_t = -l.c_t * d_t;
+            self.creep_prev_acc[wi] = [a_x + m_inv_x * df_x, a_t + m_inv_t * df_t];
+            let f_rail = [df_x, df_t * l.cos_g, df_t * l.sin_g];
+            self.correction_loads.push(RailLoad {
+                wheel: wi,
+                side,
+                x_m: l.x_m,
+                force_n: f_rail,
+                moment_x_nm: l.lever_m * df_t,
+            });
+            let f_wheel = [-f_rail[0], -f_rail[1], -f_rail[2]];
+            self.vehicle.generalized_force_at(
+                wi / 2,
+                WheelsetPoint::wheel(side),
+                l.offset,
+                f_wheel,
+                [0.0; 3],
+                &mut self.f_ext,
+            );
+            let c = &mut self.contacts[wi];
+            (0..3).for_each(|j| c.force_track[j] += f_wheel[j]);
+        }
+        if !self.correction_loads.is_empty() {
+            self.track
+                .add_load_accelerations(&self.correction_loads, at);
+        }
     }
 
     fn fill_channels(&mut self, x: &[f64], v: &[f64], a: &[f64]) {
@@ -1286,6 +1428,7 @@ impl CoupledSystem {
         self.t_offset_s = 0.0;
         self.rail_vy_filtered.iter_mut().for_each(|v| *v = 0.0);
         self.rail_vx_filtered.iter_mut().for_each(|v| *v = 0.0);
+        self.creep_prev_acc.iter_mut().for_each(|a| *a = [0.0; 2]);
         // Fresh contact solvers too: their element layouts are cached and rescaled from the
         // last patch built, so a reused solver gives results that differ in the last bits
         // from a fresh one (a resumed run, which builds a new system, then drifted from an
@@ -1523,6 +1666,23 @@ pub fn required_track_length_m(
     Ok(l.max(end + track.track_end_margin_m))
 }
 
+/// Kalker's linear creep coefficients of a patch, `[G a b C11, G a b C22, |T_lin|]`, with
+/// `T_lin = G a b (C11 ξ, C22 η + √(ab) C23 φ)` the linear theory's tangential force for the
+/// creepages `[ξ, η, φ]` (Kalker 1967; the FASTSIM flexibilities are fitted to these).
+fn linear_creep(
+    shear_modulus_pa: f64,
+    a_m: f64,
+    b_m: f64,
+    k: &polywear_contact::kalker::KalkerCoefficients,
+    creepage: [f64; 3],
+) -> [f64; 3] {
+    let gab = shear_modulus_pa * a_m * b_m;
+    let [xi, eta, phi] = creepage;
+    let fx = gab * k.c11 * xi;
+    let fy = gab * (k.c22 * eta + (a_m * b_m).sqrt() * k.c23 * phi);
+    [gab * k.c11, gab * k.c22, fx.hypot(fy)]
+}
+
 /// The coupled system with the pass's wheel surfaces, as a [`SecondOrderSystem`].
 struct PassSystem<'a, 'b> {
     sys: &'a mut CoupledSystem,
@@ -1547,14 +1707,18 @@ impl SecondOrderSystem for PassSystem<'_, '_> {
         self.sys
             .contact_forces(t_s, xv, vv, xt, vt, self.surfaces)?;
         let (av, at) = a.split_at_mut(nv);
+        self.sys.track.accelerations(xt, vt, &self.sys.loads, at);
+        self.sys.implicit_creep_correction(xt, at);
         self.sys.vehicle.accelerations(xv, vv, &self.sys.f_ext, av);
         if self.damping > 0.0 {
             for i in 0..nv {
                 av[i] -= self.damping * vv[i];
             }
         }
-        self.sys.track.accelerations(xt, vt, &self.sys.loads, at);
         Ok(())
+    }
+    fn velocity_update_coefficients(&mut self, c_a: f64, c_p: f64) {
+        self.sys.velocity_coefficients = (c_a, c_p);
     }
 }
 
@@ -1629,6 +1793,10 @@ mod tests {
             polywear_track::RailPoint::default()
         }
         fn accelerations(&mut self, _d: &[f64], _v: &[f64], _l: &[RailLoad], _a: &mut [f64]) {}
+        fn add_load_accelerations(&mut self, _l: &[RailLoad], _a: &mut [f64]) {}
+        fn point_inverse_mass(&self, _w: usize, _s: Side, _x: f64) -> [f64; 4] {
+            [0.0; 4]
+        }
         fn highest_frequency_hz(&self) -> f64 {
             1.0
         }

@@ -38,6 +38,13 @@ pub trait SecondOrderSystem {
     fn energy_j(&self, _x: &[f64], _v: &[f64]) -> Option<f64> {
         None
     }
+    /// Told just before each [`SecondOrderSystem::accelerations`] call how the accelerations
+    /// about to be computed (a_n) and the previous ones (a_{n−1}) will enter the next
+    /// velocity update, `v_{n+1} = v_n + c_a a_n − c_p a_{n−1}` (Zhai: c_a = (1 + φ)Δt,
+    /// c_p = φΔt; the first step c_a = Δt, c_p = 0). A system that treats a stiff damping
+    /// term implicitly (the coupled system's rail-head creep damping) needs them; the
+    /// default ignores them.
+    fn velocity_update_coefficients(&mut self, _c_a: f64, _c_p: f64) {}
 }
 
 /// Check a time step against the highest natural frequency kept, before a run:
@@ -151,6 +158,8 @@ impl ZhaiIntegrator {
         self.step = 0;
         self.x.copy_from_slice(x0);
         self.v.copy_from_slice(v0);
+        // a_0 enters the first step with ψ = φ = 0
+        sys.velocity_update_coefficients(self.dt_s, 0.0);
         sys.accelerations(t0_s, &self.x, &self.v, &mut self.a)
             .map_err(|e| self.blowup(e.to_string()))?;
         self.check_finite()?;
@@ -182,16 +191,22 @@ impl ZhaiIntegrator {
         let cx_p = psi * dt2;
         let cv_a = (1.0 + phi) * dt;
         let cv_p = phi * dt;
-        for i in 0..self.x.len() {
-            let a = self.a[i];
-            let ap = self.a_prev[i];
-            self.x[i] += self.v[i] * dt + cx_a * a - cx_p * ap;
-            self.v[i] += cv_a * a - cv_p * ap;
+        for (((x, v), &a), &ap) in self
+            .x
+            .iter_mut()
+            .zip(self.v.iter_mut())
+            .zip(&self.a)
+            .zip(&self.a_prev)
+        {
+            *x += *v * dt + cx_a * a - cx_p * ap;
+            *v += cv_a * a - cv_p * ap;
         }
         std::mem::swap(&mut self.a, &mut self.a_prev);
         self.step += 1;
         self.t_s += dt;
         let t = self.t_s;
+        // the accelerations computed now enter the next step with ψ, φ (step ≥ 1)
+        sys.velocity_update_coefficients((1.0 + self.phi) * dt, self.phi * dt);
         if let Err(e) = sys.accelerations(t, &self.x, &self.v, &mut self.a) {
             return Err(self.blowup(format!("{e}{}", self.dt_hint())));
         }
@@ -212,11 +227,20 @@ impl ZhaiIntegrator {
     }
 
     fn check_finite(&self) -> Result<(), DynamicsError> {
-        let mut s = 0.0;
-        for i in 0..self.x.len() {
-            s += self.x[i] + self.v[i] + self.a[i];
+        // four independent partial sums (vectorisable; a NaN or an infinity in any entry
+        // makes its lane non-finite, and an overflow of the sum only sends the search below)
+        let mut lanes = [0.0f64; 4];
+        let (x, v, a) = (&self.x, &self.v, &self.a);
+        let n4 = x.len() - x.len() % 4;
+        for i in (0..n4).step_by(4) {
+            for j in 0..4 {
+                lanes[j] += x[i + j] + v[i + j] + a[i + j];
+            }
         }
-        if s.is_finite() {
+        for i in n4..x.len() {
+            lanes[0] += x[i] + v[i] + a[i];
+        }
+        if lanes.iter().all(|l| l.is_finite()) {
             return Ok(());
         }
         let idx = (0..self.x.len())
@@ -321,6 +345,50 @@ mod tests {
         fn energy_j(&self, x: &[f64], v: &[f64]) -> Option<f64> {
             Some(0.5 * v[0] * v[0] + 0.5 * self.omega * self.omega * x[0] * x[0])
         }
+    }
+
+    /// The integrator tells the system, before each acceleration call, the coefficients with
+    /// which those accelerations enter the next velocity update (exact: they are the same
+    /// products of Δt and φ the step uses): (Δt, 0) for a_0, then ((1+φ)Δt, φΔt); and the
+    /// velocity then obeys them (v₁ = v₀ + Δt a₀, v₂ = v₁ + 1.5Δt a₁ − 0.5Δt a₀).
+    #[test]
+    fn velocity_update_coefficients_are_announced() {
+        struct Rec {
+            seen: Vec<(f64, f64)>,
+        }
+        impl SecondOrderSystem for Rec {
+            fn n_dof(&self) -> usize {
+                1
+            }
+            fn accelerations(
+                &mut self,
+                t: f64,
+                _x: &[f64],
+                _v: &[f64],
+                a: &mut [f64],
+            ) -> Result<(), StepError> {
+                a[0] = 1.0 + t;
+                Ok(())
+            }
+            fn velocity_update_coefficients(&mut self, c_a: f64, c_p: f64) {
+                self.seen.push((c_a, c_p));
+            }
+        }
+        let dt = 0.1;
+        let mut sys = Rec { seen: Vec::new() };
+        let mut it = ZhaiIntegrator::new(1, dt).unwrap();
+        it.initialise(&mut sys, 0.0, &[0.0], &[0.0]).unwrap();
+        it.step(&mut sys).unwrap();
+        let v1 = it.v()[0];
+        it.step(&mut sys).unwrap();
+        let v2 = it.v()[0];
+        assert_eq!(
+            sys.seen,
+            vec![(dt, 0.0), (1.5 * dt, 0.5 * dt), (1.5 * dt, 0.5 * dt)]
+        );
+        // a_0 = 1, a_1 = 1.1
+        assert!((v1 - sys.seen[0].0 * 1.0).abs() < 1e-15);
+        assert!((v2 - (v1 + sys.seen[1].0 * 1.1 - sys.seen[1].1 * 1.0)).abs() < 1e-15);
     }
 
     fn run(omega_dt: f64, steps: usize) -> Result<f64, DynamicsError> {

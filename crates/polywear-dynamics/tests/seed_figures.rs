@@ -84,9 +84,9 @@ fn polygon_pass(flex: Flexibility) -> Figures {
     let opts = PassOptions {
         speed_kmh: 75.0,
         friction: 0.55,
-        // the scenario default (`[simulation] time_step_s`), below the 3 kHz track cut-off's
-        // Zhai limit
-        time_step_s: 5e-5,
+        // the scenario default (`[simulation] time_step_s`), inside the default 2 kHz track
+        // cut-off's Zhai limit
+        time_step_s: 1e-4,
         revolutions: 3,
         channels: vec![
             "axlebox_accel_z_1l".into(),

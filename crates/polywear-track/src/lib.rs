@@ -238,6 +238,19 @@ pub trait TrackModel: Send {
     /// Accelerations of every DOF under the `loads`: writes all of `acc`. No allocation.
     fn accelerations(&mut self, disp: &[f64], vel: &[f64], loads: &[RailLoad], acc: &mut [f64]);
 
+    /// Add to `acc` the accelerations that the point `loads` alone produce (`M⁻¹Φ f`,
+    /// exactly what [`TrackModel::accelerations`] adds for its loads). Used for a force
+    /// correction after the step's accelerations (the implicit rail-head creep damping of
+    /// the coupled system). No allocation.
+    fn add_load_accelerations(&mut self, loads: &[RailLoad], acc: &mut [f64]);
+
+    /// The rail's inverse point mass at `x_m` on `side` (`wheel` selects the lumped
+    /// track's rail body): the acceleration of the point per unit load at the point,
+    /// `ΦᵀM⁻¹Φ`, in each generalised direction of a [`RailLoad`]: `[x (1/kg), y (1/kg),
+    /// z (1/kg), roll about x (1/(kg m²))]`. The directions are uncoupled at a point (each
+    /// is its own mode family or rail DOF). Zero for a direction the model does not have.
+    fn point_inverse_mass(&self, wheel: usize, side: Side, x_m: f64) -> [f64; 4];
+
     /// Highest natural frequency of the model, Hz (sets the stable time step).
     fn highest_frequency_hz(&self) -> f64;
 

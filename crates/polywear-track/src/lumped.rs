@@ -336,6 +336,38 @@ impl TrackModel for LumpedTrack {
         }
     }
 
+    fn add_load_accelerations(&mut self, loads: &[RailLoad], acc: &mut [f64]) {
+        let pw = self.per_wheel;
+        for ld in loads {
+            if ld.wheel >= self.sides.len() {
+                continue;
+            }
+            let o = ld.wheel * pw;
+            acc[o] += ld.force_n[2] / self.mass[o];
+            if pw == 6 {
+                acc[o + 1] += ld.force_n[1] / self.mass[o + 1];
+                acc[o + 2] += ld.moment_x_nm / self.mass[o + 2];
+            }
+        }
+    }
+
+    fn point_inverse_mass(&self, wheel: usize, _side: Side, _x_m: f64) -> [f64; 4] {
+        if wheel >= self.sides.len() {
+            return [0.0; 4];
+        }
+        let o = wheel * self.per_wheel;
+        if self.per_wheel == 6 {
+            [
+                0.0,
+                1.0 / self.mass[o + 1],
+                1.0 / self.mass[o],
+                1.0 / self.mass[o + 2],
+            ]
+        } else {
+            [0.0, 0.0, 1.0 / self.mass[o], 0.0]
+        }
+    }
+
     fn highest_frequency_hz(&self) -> f64 {
         self.highest_hz
     }

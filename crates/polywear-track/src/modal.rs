@@ -1149,6 +1149,13 @@ impl TrackModel for ModalTrack {
         }
 
         // 4. wheel loads at moving points
+        self.add_load_accelerations(loads, acc);
+    }
+
+    fn add_load_accelerations(&mut self, loads: &[RailLoad], acc: &mut [f64]) {
+        let lay = &self.layout;
+        let nr = lay.n_rails;
+        let lat = !self.params.vertical_only;
         let length = self.length_m;
         // sin kθ from the tables shared with `rail_point`
         let slots = match self.sin_cache.0.get_mut() {
@@ -1181,6 +1188,34 @@ impl TrackModel for ModalTrack {
                     acc,
                 );
             }
+        }
+    }
+
+    fn point_inverse_mass(&self, _wheel: usize, _side: Side, x_m: f64) -> [f64; 4] {
+        // mass-normalised sine modes: ΦᵀM⁻¹Φ = norm² Σ_{k=1}^{n} sin²(kθ), in closed form
+        // Σ sin²(kθ) = n/2 − sin(nθ) cos((n+1)θ) / (2 sin θ)
+        let theta = PI * x_m.clamp(0.0, self.length_m) / self.length_m;
+        let sum_sin2 = |n: usize| -> f64 {
+            if n == 0 {
+                return 0.0;
+            }
+            let st = theta.sin();
+            if st.abs() < 1e-9 {
+                return 0.0;
+            }
+            let nf = n as f64;
+            0.5 * nf - (nf * theta).sin() * ((nf + 1.0) * theta).cos() / (2.0 * st)
+        };
+        let fam = |f: &ModeFamily| f.norm * f.norm * sum_sin2(f.len());
+        if self.params.vertical_only {
+            [0.0, 0.0, fam(&self.vertical), 0.0]
+        } else {
+            [
+                fam(&self.longitudinal),
+                fam(&self.lateral),
+                fam(&self.vertical),
+                fam(&self.torsion),
+            ]
         }
     }
 

@@ -195,11 +195,12 @@ pub struct TrackParams {
     /// Vertical motion only (no lateral bending, torsion, longitudinal rod, sleeper
     /// lateral). Default false.
     pub vertical_only: bool,
-    /// Highest rail modal frequency kept, Hz (> 0). Default 3000: about twice the Euler
-    /// pinned-pinned frequency of CHN75 at 0.6 m (1538 Hz), so the pinned-pinned mode and
-    /// its neighbourhood are represented, and seven times the highest wheelset mode (434 Hz).
-    /// With the default pads it needs Δt ≤ 7.3e-5 s with Zhai's explicit method (see
-    /// `check_time_step`); 5e-5 s is the intended step.
+    /// Highest rail modal frequency kept, Hz (> 0). Default 2000: above the Euler
+    /// pinned-pinned frequency of CHN75 at 0.6 m (1538 Hz), so the pinned-pinned mode is
+    /// represented, and 4.6 times the highest wheelset mode (434 Hz); it allows Zhai's
+    /// explicit method the step 1e-4 s (see `check_time_step`). Against 3000 Hz at the same
+    /// 5e-5 s step, the seed's Model-III flat case changes its per-iteration wear in orders
+    /// 16–25 by 1.7 % (physics.md "Time step and convergence").
     pub cutoff_frequency_hz: f64,
     /// Track (beam) length, m: rounded up to a whole number of sleeper spacings. Default:
     /// none, computed from the vehicle length and the simulated distance
@@ -266,7 +267,7 @@ impl Default for TrackParams {
             subgrade_damping_ns_per_m: 3.1e4,
             n_rails: 2,
             vertical_only: false,
-            cutoff_frequency_hz: 3000.0,
+            cutoff_frequency_hz: 2000.0,
             track_length_m: None,
             track_end_margin_m: 20.0,
             projection: Projection::Dst,

@@ -106,7 +106,13 @@ fn load_components_reach_their_families() {
 /// naming `time_step_s` and the largest step that would do.
 #[test]
 fn time_step_check_names_the_step() {
-    let p = TrackParams::default();
+    // the default 2 kHz cut-off takes Zhai's usual 1e-4 s
+    let d = ModalTrack::new(&TrackParams::default(), 60.0).unwrap();
+    assert!(d.check_time_step(1e-4).is_ok());
+    let p = TrackParams {
+        cutoff_frequency_hz: 3000.0,
+        ..TrackParams::default()
+    };
     let t = ModalTrack::new(&p, 60.0).unwrap();
     let f = t.highest_frequency_hz();
     assert!((3000.0..3100.0).contains(&f), "{f}");
@@ -269,4 +275,82 @@ fn rail_point_tables_reused_only_for_their_point() {
     fresh.accelerations(&d, &v, &load, &mut a0);
     t.accelerations(&d, &v, &load, &mut a1);
     assert_eq!(a0, a1);
+}
+
+/// `point_inverse_mass` (closed form of Σ sin²kθ) against what it claims to be: the
+/// acceleration at the point of a unit load at the point, i.e. `add_load_accelerations`
+/// of a unit load on a zero vector projected back with `rail_point` (the velocity slot
+/// carries the accelerations). Both are sums of ~10³ positive terms of similar size, so
+/// they agree to 1e-12 relative; one direction at a time, so the directions' independence
+/// is checked too (a load in one family leaves the other projections at 0). Also the
+/// lumped track (a division by each DOF's mass, exact to 1e-15).
+#[test]
+fn point_inverse_mass_is_the_projected_unit_load() {
+    let p = TrackParams::default();
+    let len = p.track_length_m(12.0, 20.0).unwrap();
+    let mut t = ModalTrack::new(&p, len).unwrap();
+    let n = t.n_dof();
+    let zero = vec![0.0; n];
+    for (x, side) in [
+        (17.3, Side::Left),
+        (0.3 * len, Side::Right),
+        (len - 0.7, Side::Left),
+    ] {
+        let im = t.point_inverse_mass(0, side, x);
+        assert!(im.iter().all(|&m| m > 0.0), "{im:?}");
+        for dir in 0..4 {
+            let mut f = [0.0; 3];
+            let mut mx = 0.0;
+            if dir < 3 {
+                f[dir] = 1.0;
+            } else {
+                mx = 1.0;
+            }
+            let load = RailLoad {
+                wheel: 0,
+                side,
+                x_m: x,
+                force_n: f,
+                moment_x_nm: mx,
+            };
+            let mut acc = vec![0.0; n];
+            t.add_load_accelerations(&[load], &mut acc);
+            let rp = t.rail_point(&zero, &acc, 0, side, x);
+            let proj = [rp.vx_m_s, rp.vy_m_s, rp.vz_m_s, rp.roll_rate_rad_s];
+            for k in 0..4 {
+                if k == dir {
+                    let rel = (proj[k] - im[k]).abs() / im[k];
+                    assert!(rel < 1e-12, "x {x} dir {dir}: {} vs {}", proj[k], im[k]);
+                } else {
+                    assert_eq!(proj[k], 0.0, "x {x}: load {dir} moved direction {k}");
+                }
+            }
+            // the other rail does not move
+            let os = if side == Side::Left {
+                Side::Right
+            } else {
+                Side::Left
+            };
+            let other = t.rail_point(&zero, &acc, 0, os, x);
+            assert_eq!(other.vy_m_s + other.vz_m_s + other.vx_m_s, 0.0);
+        }
+    }
+    // lumped: 1/m of the rail body's DOFs
+    let mut l = polywear_track::lumped::LumpedTrack::new(&p, &[Side::Left, Side::Right]).unwrap();
+    let nl = l.n_dof();
+    let im = l.point_inverse_mass(1, Side::Right, 5.0);
+    let mut acc = vec![0.0; nl];
+    let load = RailLoad {
+        wheel: 1,
+        side: Side::Right,
+        x_m: 5.0,
+        force_n: [0.0, 2.0, 3.0],
+        moment_x_nm: 5.0,
+    };
+    l.add_load_accelerations(&[load], &mut acc);
+    let rp = l.rail_point(&vec![0.0; nl], &acc, 1, Side::Right, 5.0);
+    assert!((rp.vy_m_s - 2.0 * im[1]).abs() <= 1e-15 * rp.vy_m_s.abs());
+    assert!((rp.vz_m_s - 3.0 * im[2]).abs() <= 1e-15 * rp.vz_m_s.abs());
+    assert!((rp.roll_rate_rad_s - 5.0 * im[3]).abs() <= 1e-15 * rp.roll_rate_rad_s.abs());
+    assert_eq!(im[0], 0.0);
 }

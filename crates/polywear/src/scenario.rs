@@ -338,8 +338,12 @@ impl ContactSection {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct SimulationSection {
-    /// Time step, s (default 5e-5: rail modes to 3 kHz and the linearised Hertz spring on
-    /// the unsprung mass need ω·Δt well below Zhai's limit 2). Allowed 1e-6–1e-3.
+    /// Time step, s (default 1e-4, Zhai's usual step; with the track's default 2 kHz
+    /// cut-off ω·Δt = 1.26 < 2). Allowed 1e-6–1e-3. Convergence on the seed's Model-III flat
+    /// case against 2.5e-5 s (physics.md "Time step and convergence"): the fastest-growing
+    /// order's growth rate within 2 % at 1e-4 s; the complex change of orders 16–25 per
+    /// iteration within 26 % (1e-4), 15 % (7.5e-5), 7 % (5e-5): use 5e-5 s with
+    /// `track.cutoff_frequency_hz = 3000` for a final check.
     pub time_step_s: f64,
     /// Record channels every this many steps (default 1).
     pub record_every: usize,
@@ -357,22 +361,25 @@ pub struct SimulationSection {
     /// than one stretch repeated (whose flange contacts would otherwise dominate the wear).
     /// Reproducible and resumable. No effect on a smooth track or a measured file.
     pub vary_track_per_iteration: bool,
-    /// Cut-off of the first-order low-pass filter on the rail's lateral and longitudinal
-    /// velocities where they enter the creepages, Hz (default 100; 0 = no filter), 0–1e5.
-    /// A numerical stabiliser of the explicit creep-force loop on the rail head's small local
-    /// modal mass (physics.md "Wheel/rail contact in the dynamics"); it attenuates the rail's
-    /// contribution to the creepage above ~100 Hz (gain 0.61 at 130 Hz).
+    /// Cut-off of a first-order low-pass filter on the rail's lateral and longitudinal
+    /// velocities where they enter the creepages, Hz (default 0 = no filter), 0–1e5. The
+    /// former stabiliser of the explicit creep-force loop on the rail head, kept for
+    /// comparison; by default the rail's velocity enters unfiltered and the loop is made
+    /// stable by the implicit rail-head creep damping (physics.md "Wheel/rail contact in the
+    /// dynamics"), which a filter > 0 switches off. A 100 Hz filter attenuates the rail's
+    /// contribution above ~100 Hz (gain 0.61 at 130 Hz) and moved the fastest-growing order
+    /// of the seed's Model-III flat case from 18 to 14.
     pub rail_velocity_filter_hz: f64,
 }
 
 impl Default for SimulationSection {
     fn default() -> Self {
         SimulationSection {
-            time_step_s: 5e-5,
+            time_step_s: 1e-4,
             record_every: 1,
             randomise_wheel_phase: true,
             vary_track_per_iteration: true,
-            rail_velocity_filter_hz: 100.0,
+            rail_velocity_filter_hz: 0.0,
         }
     }
 }

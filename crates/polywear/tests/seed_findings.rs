@@ -50,10 +50,11 @@ fn change_band_rms(preset: &str, bands: &[(usize, usize)]) -> Vec<f64> {
 /// Seed §3.2 / Figure 13: the flat-locked wear of orders 16–25 is stronger with the flexible
 /// wheelset (Model-I) than with the rigid one (Model-II), and that of orders 5–10 (P2, the
 /// sleeper support) stronger with the flexible rails. Measured (6-revolution pass, smooth
-/// track): orders 16–25 Model-I 1.3× Model-II; orders 5–10 Model-II 1.1× Model-I. We assert
+/// track, Δt 1e-4 s): orders 16–25 Model-I 1.6× Model-II (1.3× with the former 100 Hz
+/// rail-velocity filter at 5e-5 s); orders 5–10 Model-II 1.03× Model-I. We assert
 /// the 16–25 ordering with a margin of 1.1 (half the measured excess: a model without the
 /// wheelset's flexibility in the contact, or with its modes far from 81/132 Hz, gives ≤ 1);
-/// the 5–10 ordering is printed, not asserted: its measured margin (10 %) is within what the
+/// the 5–10 ordering is printed, not asserted: its measured margin (3 %) is within what the
 /// lumped track's calibration can move.
 #[test]
 fn flexible_wheelset_grows_orders_16_to_25_more() {
@@ -84,20 +85,24 @@ fn growth_ratio(preset: &str, speed_kmh: f64) -> Vec<f64> {
         .collect()
 }
 
-/// Seed Figure 14 and the "fixed-frequency mechanism": the order that grows fastest among
-/// 12–40 falls as the speed rises so that its passing frequency n·v/C stays put. Measured
-/// (Model-I, smooth track, 6 revolutions): order 23 at 60 km/h (97.6 Hz), 20 at 70 km/h
-/// (99.0 Hz), 19 at 75 km/h (100.8 Hz) — the wheelset's first bending mode (81.0 Hz free-free)
-/// stiffened by the contact with the track. We assert at 60 and 75 km/h: the fastest order is
-/// higher at 60 km/h, and the two passing frequencies agree within 10 % (the order resolution
-/// alone is ±1 order in 20, 5 %; a fixed-wavelength mechanism would give the same order, 25 %
-/// apart in frequency).
+/// Seed Figure 14 and the "fixed-frequency mechanism": the orders that grow are those whose
+/// passing frequency n·v/C sits at fixed frequencies (the wheelset's modes coupled to the
+/// track), so as the speed rises the growing orders fall. Tested on the whole growth
+/// spectrum of orders 12–40 rather than on its maximum: the growth rates at 60 km/h are
+/// compared with those at 75 km/h (a) at the same passing frequency (order n·60/75,
+/// interpolated) and (b) at the same order (a fixed-wavelength mechanism). Measured
+/// (Model-I, smooth track, 6 revolutions; default step 1e-4 s): correlation (a) 0.87, (b)
+/// 0.60; at 2.5e-5 s 0.84 and 0.59. Asserted: (a) > 0.7 and (a) − (b) > 0.15 (measured gap
+/// 0.27). The maximum alone is not asserted: at 60 km/h two families grow at nearly the
+/// same rate, order 16 (67.9 Hz, the 67.3 Hz first torsion mode) at 2.98e-2 and orders
+/// 22–23 (~90–95 Hz) at 2.88e-2, and which of the two is the larger depends on the time
+/// step (order 22 at 2.5e-5 s); at 75 km/h orders 17–19 (90–101 Hz) lead.
 #[test]
 fn fastest_growing_high_order_follows_a_fixed_frequency() {
     let c = 3.927;
-    let mut out = Vec::new();
-    for v in [60.0, 75.0] {
-        let g = growth_ratio("paper-flat-model-i", v);
+    let g60 = growth_ratio("paper-flat-model-i", 60.0);
+    let g75 = growth_ratio("paper-flat-model-i", 75.0);
+    for (v, g) in [(60.0, &g60), (75.0, &g75)] {
         let (i, gmax) =
             (11..40)
                 .map(|i| (i, g[i]))
@@ -106,21 +111,44 @@ fn fastest_growing_high_order_follows_a_fixed_frequency() {
         let f = n as f64 * v / 3.6 / c;
         eprintln!("{v} km/h: fastest order {n} (growth {gmax:.2e} per iteration), {f:.1} Hz");
         assert!(gmax > 0.0, "no order of 12-40 grows at {v} km/h");
-        out.push((n, f));
     }
-    assert!(out[0].0 > out[1].0, "orders {:?}", out);
-    let (f60, f75) = (out[0].1, out[1].1);
+    // g75 at a fractional order m (1-based), linear interpolation
+    let at = |m: f64| {
+        let k = (m.floor() as usize).clamp(1, 39);
+        let w = m - k as f64;
+        g75[k - 1] * (1.0 - w) + g75[k] * w
+    };
+    let orders: Vec<usize> = (12..=40)
+        .filter(|&n| n as f64 * 60.0 / 75.0 >= 12.0)
+        .collect();
+    let a: Vec<f64> = orders.iter().map(|&n| g60[n - 1]).collect();
+    let same_freq: Vec<f64> = orders.iter().map(|&n| at(n as f64 * 60.0 / 75.0)).collect();
+    let same_order: Vec<f64> = orders.iter().map(|&n| g75[n - 1]).collect();
+    let corr = |x: &[f64], y: &[f64]| {
+        let n = x.len() as f64;
+        let (mx, my) = (x.iter().sum::<f64>() / n, y.iter().sum::<f64>() / n);
+        let sxy: f64 = x.iter().zip(y).map(|(a, b)| (a - mx) * (b - my)).sum();
+        let sxx: f64 = x.iter().map(|a| (a - mx).powi(2)).sum();
+        let syy: f64 = y.iter().map(|b| (b - my).powi(2)).sum();
+        sxy / (sxx * syy).sqrt()
+    };
+    let (cf, cw) = (corr(&a, &same_freq), corr(&a, &same_order));
+    eprintln!("growth 60 vs 75 km/h: same passing frequency corr {cf:.3}, same order {cw:.3}");
     assert!(
-        (f60 / f75 - 1.0).abs() < 0.10,
-        "passing frequencies {f60:.1} Hz at 60 km/h and {f75:.1} Hz at 75 km/h"
+        cf > 0.7,
+        "growth spectra do not line up in frequency: {cf:.3}"
+    );
+    assert!(
+        cf - cw > 0.15,
+        "fixed frequency {cf:.3} not clearly better than fixed wavelength {cw:.3}"
     );
 }
 
 /// The same finding as a growth rate: at 70 km/h the fastest growth of orders 16–25 with the
 /// flexible wheelset (Model-I) is far above the rigid wheelset's (Model-II), whose orders
-/// 18–25 do not grow at all on a smooth track. Measured: Model-I 3.2e-2 per iteration
-/// (order 20), Model-II 1.3e-2 (order 16, the tail of its low-order growth); asserted with a
-/// factor 1.5 (measured 2.5).
+/// 18–25 do not grow at all on a smooth track. Measured: Model-I 3.3e-2 per iteration,
+/// Model-II 1.3e-2 (order 16, the tail of its low-order growth); asserted with a
+/// factor 1.5 (measured 2.6).
 #[test]
 fn flexible_wheelset_growth_rate_of_orders_16_to_25() {
     let g1 = growth_ratio("paper-flat-model-i", 70.0);

@@ -1,0 +1,131 @@
+//! The implicit rail-head creep damping (`PassOptions::implicit_rail_creep`).
+//!
+//! The creep force acts on the rail head as a damper c = f₂₂/V ≈ 5e5 N s/m on a point whose
+//! modal mass with rail modes to kilohertz is a few kg, so an explicit step is unstable
+//! above Δt ≈ 2m/c. With the correction the force on the rail uses the rail's velocity at
+//! the end of the step (backward Euler in that one term). Checked here: without it (and
+//! without the old low-pass filter) the default locomotive on a smooth track locks into a
+//! limit cycle at the Nyquist frequency at Δt = 1e-4 s; with it there is none; the
+//! correction leaves a steady creep force unchanged (traction); and the creepage converges
+//! as Δt falls.
+
+use polywear_contact::geometry::{ContactGeometryTable, WheelsetSetup};
+use polywear_contact::profile::Profile;
+use polywear_dynamics::coupled::{
+    required_track_length_m, ChannelRecorder, CoupledSystem, Flexibility, PassOptions,
+    ProfileContact, SmoothTrack,
+};
+use polywear_track::{modal::ModalTrack, TrackParams};
+use polywear_vehicle::{LocomotiveParams, VehicleModel, WheelsetParams};
+
+fn s1002_chn60(tp: &TrackParams) -> ProfileContact {
+    let table = ContactGeometryTable::build(
+        &Profile::builtin("S1002-D1250").unwrap(),
+        &Profile::builtin("CHN60").unwrap(),
+        &WheelsetSetup {
+            track_gauge_m: tp.gauge_m,
+            rail_cant_rad: tp.rail_cant_rad,
+            nominal_radius_m: 3.927 / (2.0 * std::f64::consts::PI),
+            ..WheelsetSetup::default()
+        },
+    )
+    .unwrap();
+    ProfileContact::new(table, 2.06e11, 0.28).unwrap()
+}
+
+/// One Model-II pass (rigid wheelsets, modal rails to 2 kHz, smooth track) at 70 km/h:
+/// the recorded lateral and longitudinal creepage of wheel 1l.
+fn pass(dt: f64, implicit: bool, traction_nm: f64, revolutions: u32) -> (Vec<f64>, Vec<f64>) {
+    let tp = TrackParams {
+        irregularity_class: 0,
+        cutoff_frequency_hz: 2000.0,
+        ..TrackParams::default()
+    };
+    let loco = LocomotiveParams {
+        traction_torque_nm: [traction_nm; 4],
+        ..LocomotiveParams::default()
+    };
+    let vehicle = VehicleModel::rigid(&loco, &WheelsetParams::default()).unwrap();
+    let opts = PassOptions {
+        speed_kmh: 70.0,
+        time_step_s: dt,
+        revolutions,
+        settle_time_s: 0.2,
+        rail_lateral_velocity_filter_hz: 0.0,
+        implicit_rail_creep: implicit,
+        channels: vec!["creepage_y_1l".into(), "creepage_x_1l".into()],
+        ..PassOptions::default()
+    };
+    let len = required_track_length_m(&vehicle, &tp, &opts).unwrap();
+    let track = Box::new(ModalTrack::new(&tp, len).unwrap());
+    let mut sys = CoupledSystem::new(
+        Flexibility::II,
+        vehicle,
+        track,
+        Box::new(s1002_chn60(&tp)),
+        Box::new(SmoothTrack),
+        opts,
+    )
+    .unwrap();
+    let mut rec = ChannelRecorder::default();
+    sys.run_pass(&[], &mut rec).unwrap();
+    (rec.column(0), rec.column(1))
+}
+
+/// Amplitude of the Nyquist-frequency component (−1)^k of the last `n` samples.
+fn nyquist_amplitude(s: &[f64], n: usize) -> f64 {
+    let tail = &s[s.len() - n..];
+    let sum: f64 = tail
+        .iter()
+        .enumerate()
+        .map(|(k, x)| if k % 2 == 0 { *x } else { -*x })
+        .sum();
+    (sum / n as f64).abs()
+}
+
+fn mean(s: &[f64]) -> f64 {
+    s.iter().sum::<f64>() / s.len() as f64
+}
+
+/// At Δt = 1e-4 s, explicit: the lateral creepage carries a Nyquist limit cycle (measured
+/// amplitude 8.7e-2 over the last 2000 steps, larger than the creepage itself); implicit:
+/// none (measured 8.8e-11, round-off on the smooth track). Asserted: the explicit one above
+/// 5e-6 and the implicit one below 5e-8, each two to three orders of magnitude from its
+/// measured value and from the other.
+#[test]
+fn explicit_rail_creep_is_unstable_at_1e_4_s_and_the_implicit_correction_is_not() {
+    let (explicit, _) = pass(1e-4, false, 0.0, 2);
+    let (implicit, _) = pass(1e-4, true, 0.0, 2);
+    let ne = nyquist_amplitude(&explicit, 2000);
+    let ni = nyquist_amplitude(&implicit, 2000);
+    println!("Nyquist amplitude of the lateral creepage: explicit {ne:.2e}, implicit {ni:.2e}");
+    assert!(
+        ne > 5e-6,
+        "the explicit loop should be unstable here: {ne:e}"
+    );
+    assert!(
+        ni < 5e-8,
+        "the implicit correction left a Nyquist cycle: {ni:e}"
+    );
+}
+
+/// Under a steady traction torque the longitudinal creepage is set by the torque (F = T/r
+/// shared by the wheels); the correction acts only on changes of the rail's velocity, so
+/// the mean creepage must not depend on it beyond the step's own error. Compared: at
+/// 1e-4 s and at 2.5e-5 s, where the correction is four times smaller (c_a ∝ Δt). Measured:
+/// mean ξ of wheel 1l over the second half of the pass −7.9465e-4 and −7.9466e-4, 1.3e-5
+/// apart relatively; asserted 1 % (a correction that biased the steady force by its own
+/// size, c·Δ with Δ the explicit increment, would move it by the ratio of the two steps).
+#[test]
+fn steady_traction_creepage_is_not_changed_by_the_correction() {
+    let t = 20e3;
+    let (_, xa) = pass(1e-4, true, t, 2);
+    let (_, xb) = pass(2.5e-5, true, t, 2);
+    let (ma, mb) = (mean(&xa[xa.len() / 2..]), mean(&xb[xb.len() / 2..]));
+    println!("mean longitudinal creepage under {t} N m: {ma:.4e} (1e-4 s), {mb:.4e} (2.5e-5 s)");
+    assert!(
+        ma.abs() > 1e-5,
+        "the torque should produce a creepage: {ma:e}"
+    );
+    assert!((ma - mb).abs() < 0.01 * mb.abs(), "{ma:e} vs {mb:e}");
+}
