@@ -1324,7 +1324,7 @@ impl CoupledSystem {
     /// Δt → 0 the correction vanishes (consistent for any c); a steady creep force is not
     /// changed (Δ* = 0). `c` is Kalker's linear coefficient scaled by the secant
     /// saturation of the contact's force.
-    fn implicit_creep_correction(&mut self, xt: &[f64], at: &mut [f64]) {
+    fn implicit_creep_correction(&mut self, at: &mut [f64]) {
         let (c_a, c_p) = self.velocity_coefficients;
         self.correction_loads.clear();
         for wi in 0..self.creep_links.len() {
@@ -1333,9 +1333,8 @@ impl CoupledSystem {
                 continue;
             }
             let side = Side::BOTH[l.side];
-            let rp = self.track.rail_point(xt, at, wi, side, l.x_m);
-            let a_x = rp.vx_m_s;
-            let a_t = l.cos_g * rp.vy_m_s + l.sin_g * rp.vz_m_s + l.lever_m * rp.roll_rate_rad_s;
+            let [a_x, a_y, a_z, a_roll] = self.track.project_point(at, wi, side, l.x_m);
+            let a_t = l.cos_g * a_y + l.sin_g * a_z + l.lever_m * a_roll;
             let im = self.track.point_inverse_mass(wi, side, l.x_m);
             let m_inv_x = im[0];
             let m_inv_t = l.cos_g * l.cos_g * im[1]
@@ -1708,7 +1707,7 @@ impl SecondOrderSystem for PassSystem<'_, '_> {
             .contact_forces(t_s, xv, vv, xt, vt, self.surfaces)?;
         let (av, at) = a.split_at_mut(nv);
         self.sys.track.accelerations(xt, vt, &self.sys.loads, at);
-        self.sys.implicit_creep_correction(xt, at);
+        self.sys.implicit_creep_correction(at);
         self.sys.vehicle.accelerations(xv, vv, &self.sys.f_ext, av);
         if self.damping > 0.0 {
             for i in 0..nv {

@@ -210,7 +210,7 @@ impl ZhaiIntegrator {
         if let Err(e) = sys.accelerations(t, &self.x, &self.v, &mut self.a) {
             return Err(self.blowup(format!("{e}{}", self.dt_hint())));
         }
-        self.check_finite()?;
+        self.check_finite_step()?;
         if self.step % self.energy_check_interval == 0 {
             if let (Some(e0), Some(e)) = (self.energy_ref_j, sys.energy_j(&self.x, &self.v)) {
                 let limit = self.energy_growth_limit * e0.abs().max(self.energy_floor_j);
@@ -226,21 +226,10 @@ impl ZhaiIntegrator {
         Ok(())
     }
 
+    /// Every displacement, velocity and acceleration finite (after `initialise`).
     fn check_finite(&self) -> Result<(), DynamicsError> {
-        // four independent partial sums (vectorisable; a NaN or an infinity in any entry
-        // makes its lane non-finite, and an overflow of the sum only sends the search below)
-        let mut lanes = [0.0f64; 4];
-        let (x, v, a) = (&self.x, &self.v, &self.a);
-        let n4 = x.len() - x.len() % 4;
-        for i in (0..n4).step_by(4) {
-            for j in 0..4 {
-                lanes[j] += x[i + j] + v[i + j] + a[i + j];
-            }
-        }
-        for i in n4..x.len() {
-            lanes[0] += x[i] + v[i] + a[i];
-        }
-        if lanes.iter().all(|l| l.is_finite()) {
+        let all = |s: &[f64]| s.iter().all(|x| x.is_finite());
+        if all(&self.x) && all(&self.v) && all(&self.a) {
             return Ok(());
         }
         let idx = (0..self.x.len())
@@ -250,6 +239,30 @@ impl ZhaiIntegrator {
             "non-finite state at degree of freedom {idx}{}",
             self.dt_hint()
         )))
+    }
+
+    /// The new accelerations finite (after a step). Enough: x and v are finite after
+    /// `initialise` (checked) and stay so while every a is (the update adds finite multiples
+    /// of them). Four independent partial sums (vectorisable; a NaN or an infinity in any
+    /// entry makes its lane non-finite; an overflow of the sum alone only sends the search
+    /// to the full check).
+    fn check_finite_step(&self) -> Result<(), DynamicsError> {
+        let mut lanes = [0.0f64; 4];
+        let chunks = self.a.chunks_exact(4);
+        let rest = chunks.remainder();
+        for c in chunks {
+            for j in 0..4 {
+                lanes[j] += c[j];
+            }
+        }
+        for (j, r) in rest.iter().enumerate() {
+            lanes[j] += r;
+        }
+        if lanes.iter().all(|l| l.is_finite()) {
+            return Ok(());
+        }
+        self.check_finite()?;
+        Err(self.blowup(format!("accelerations overflow{}", self.dt_hint())))
     }
 
     fn dt_hint(&self) -> String {

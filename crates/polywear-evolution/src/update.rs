@@ -21,8 +21,12 @@ pub struct EvolutionParams {
     /// accumulated (default 10 ≈ 39 m, ≈ 2 s at 70 km/h (trust tag D)), 1 ..= 100000.
     pub pass_revolutions: u32,
     /// Distance run before the wear is recorded, so that the start-up transient has decayed, m
-    /// (default 30 m ≈ 1.5 s at 70 km/h, several periods of the slowest suspension modes (trust tag D)),
-    /// 0 ..= 10000.
+    /// (default 15 m), 0 ..= 10000. The settling runs with an artificial mass-proportional
+    /// damping of 30 1/s on the vehicle, which takes every vehicle mode down by e^{−15 t}:
+    /// 15 m is e^{−13.5} at 60 km/h and e^{−6.8} (1e-3) at 120 km/h. (Until December 2026 the
+    /// default was 30 m; on the seed's Model-III flat case the one-iteration change of orders
+    /// 16–25 differs by 9–11 % between settling distances of 5, 10, 30 and 60 m with no trend:
+    /// that is the pass's start position against the sleepers, not an undecayed transient.)
     pub settling_distance_m: f64,
     /// Width w of the moving average Υ of Eq. 10, m (default 0.013 ≈ the contact patch length 2a
     /// of a 25 t axle load (trust tag D)), 0 ..= 0.5; 0 disables smoothing. The window used is the smallest
@@ -70,7 +74,7 @@ impl Default for EvolutionParams {
             iterations: 20,
             mileage_per_iteration_km: 2000.0,
             pass_revolutions: 10,
-            settling_distance_m: 30.0,
+            settling_distance_m: 15.0,
             smoothing_window_m: 0.013,
             max_change_per_iteration_um: 10.0,
             max_change_relative: 0.5,

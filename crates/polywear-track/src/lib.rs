@@ -238,6 +238,14 @@ pub trait TrackModel: Send {
     /// Accelerations of every DOF under the `loads`: writes all of `acc`. No allocation.
     fn accelerations(&mut self, disp: &[f64], vel: &[f64], loads: &[RailLoad], acc: &mut [f64]);
 
+    /// A state-sized vector (e.g. the accelerations) at the rail point `x_m` on `side`: its
+    /// `[x, y, z, roll]` components, as [`TrackModel::rail_point`] gives them for a velocity
+    /// vector (`vx, vy, vz, roll_rate`). Default: through `rail_point`. No allocation.
+    fn project_point(&self, field: &[f64], wheel: usize, side: Side, x_m: f64) -> [f64; 4] {
+        let p = self.rail_point(field, field, wheel, side, x_m);
+        [p.vx_m_s, p.vy_m_s, p.vz_m_s, p.roll_rate_rad_s]
+    }
+
     /// Add to `acc` the accelerations that the point `loads` alone produce (`M⁻¹Φ f`,
     /// exactly what [`TrackModel::accelerations`] adds for its loads). Used for a force
     /// correction after the step's accelerations (the implicit rail-head creep damping of

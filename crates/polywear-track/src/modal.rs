@@ -1191,6 +1191,49 @@ impl TrackModel for ModalTrack {
         }
     }
 
+    fn project_point(&self, field: &[f64], _wheel: usize, side: Side, x_m: f64) -> [f64; 4] {
+        let r = self.rail_index(side);
+        let x = x_m.clamp(0.0, self.length_m);
+        let theta = PI * x / self.length_m;
+        let rb = &self.layout.rails[r];
+        let Ok(mut slots) = self.sin_cache.0.try_lock() else {
+            let p = self.rail_point(field, field, 0, side, x_m);
+            return [p.vx_m_s, p.vy_m_s, p.vz_m_s, p.roll_rate_rad_s];
+        };
+        let sin = &slots.get(theta).sin;
+        // one dot product per family, four lanes
+        let dot = |fam: &ModeFamily, range: &Range<usize>| -> f64 {
+            let n = fam.len().min(range.len());
+            if n == 0 {
+                return 0.0;
+            }
+            let q = &field[range.start..range.start + n];
+            let s = &sin[..n];
+            let mut l = [0.0f64; 4];
+            let (qc, sc) = (q.chunks_exact(4), s.chunks_exact(4));
+            let (qr, sr) = (qc.remainder(), sc.remainder());
+            for (a, b) in qc.zip(sc) {
+                for j in 0..4 {
+                    l[j] += a[j] * b[j];
+                }
+            }
+            for (j, (a, b)) in qr.iter().zip(sr).enumerate() {
+                l[j] += a * b;
+            }
+            fam.norm * l.iter().sum::<f64>()
+        };
+        let z = dot(&self.vertical, &rb.vertical);
+        if self.params.vertical_only {
+            return [0.0, 0.0, z, 0.0];
+        }
+        [
+            dot(&self.longitudinal, &rb.longitudinal),
+            dot(&self.lateral, &rb.lateral),
+            z,
+            dot(&self.torsion, &rb.torsion),
+        ]
+    }
+
     fn point_inverse_mass(&self, _wheel: usize, _side: Side, x_m: f64) -> [f64; 4] {
         // mass-normalised sine modes: ΦᵀM⁻¹Φ = norm² Σ_{k=1}^{n} sin²(kθ), in closed form
         // Σ sin²(kθ) = n/2 − sin(nθ) cos((n+1)θ) / (2 sin θ)

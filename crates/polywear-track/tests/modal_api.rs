@@ -283,7 +283,8 @@ fn rail_point_tables_reused_only_for_their_point() {
 /// carries the accelerations). Both are sums of ~10³ positive terms of similar size, so
 /// they agree to 1e-12 relative; one direction at a time, so the directions' independence
 /// is checked too (a load in one family leaves the other projections at 0). Also the
-/// lumped track (a division by each DOF's mass, exact to 1e-15).
+/// lumped track (a division by each DOF's mass, exact to 1e-15). `project_point`, the
+/// dedicated projection, against `rail_point`'s sums to 1e-12 of the inverse mass.
 #[test]
 fn point_inverse_mass_is_the_projected_unit_load() {
     let p = TrackParams::default();
@@ -317,6 +318,14 @@ fn point_inverse_mass_is_the_projected_unit_load() {
             t.add_load_accelerations(&[load], &mut acc);
             let rp = t.rail_point(&zero, &acc, 0, side, x);
             let proj = [rp.vx_m_s, rp.vy_m_s, rp.vz_m_s, rp.roll_rate_rad_s];
+            // the dedicated projection (one dot product per family) is the same sum
+            let pp = t.project_point(&acc, 0, side, x);
+            for k in 0..4 {
+                assert!(
+                    (pp[k] - proj[k]).abs() <= 1e-12 * im[k],
+                    "x {x} dir {dir} k {k}"
+                );
+            }
             for k in 0..4 {
                 if k == dir {
                     let rel = (proj[k] - im[k]).abs() / im[k];
