@@ -1662,7 +1662,14 @@ pub fn required_track_length_m(
             ),
         ));
     }
-    Ok(l.max(end + track.track_end_margin_m))
+    let l = l.max(end + track.track_end_margin_m);
+    if track.track_length_m.is_some() {
+        return Ok(l);
+    }
+    // a span count with a fast sine transform (even, 7-smooth), rounding up
+    let s = track.sleeper_spacing_m;
+    let spans = (l / s - 1e-9).ceil().max(4.0) as usize;
+    Ok(polywear_track::params::next_even_smooth(spans) as f64 * s)
 }
 
 /// Kalker's linear creep coefficients of a patch, `[G a b C11, G a b C22, |T_lin|]`, with

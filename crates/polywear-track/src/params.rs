@@ -533,6 +533,17 @@ pub fn next_smooth(n: usize) -> usize {
     }
 }
 
+/// The smallest even 7-smooth number ≥ `n`: a span count whose sine transform is a real
+/// FFT of length S with only small radices (an odd S needs length 2S, a large prime factor
+/// a slow butterfly: S = 184 = 8·23 cost 8 % of a Model-III step in its 23-point butterfly).
+pub fn next_even_smooth(n: usize) -> usize {
+    let mut m = next_smooth(n.max(2));
+    while m % 2 == 1 {
+        m = next_smooth(m + 1);
+    }
+    m
+}
+
 /// Number of whole spacings `s` in `length` (rounded to the nearest when within 1e-9
 /// relative, else up), at least 4.
 pub(crate) fn whole_spacings(length: f64, s: f64) -> usize {
@@ -600,6 +611,10 @@ mod tests {
         assert_eq!(next_smooth(n.round() as usize), n.round() as usize);
         assert_eq!(next_smooth(167), 168);
         assert_eq!(next_smooth(121), 125);
+        // even and 7-smooth: 184 = 8·23 → 189 is odd → 192
+        assert_eq!(next_even_smooth(184), 192);
+        assert_eq!(next_even_smooth(125), 126);
+        assert_eq!(next_even_smooth(168), 168);
         let b = TrackParams::benchmark_vertical();
         assert!((b.track_length_m(0.0, 31.0).unwrap() - 71.4).abs() < 1e-9);
     }
