@@ -603,7 +603,11 @@ pub(crate) fn elliptic_ke_kc(kc: f64) -> (f64, f64) {
 /// 1/m, at approach `delta_m` (contact-models.md §1.3). Private helper of this crate's
 /// geometry-level solvers (h1's `hertz` module is the public Hertz API).
 pub(crate) fn hertz_axes_from_approach(a_c: f64, b_c: f64, delta: f64) -> (f64, f64) {
-    let (k, kk, ee) = hertz_ratio(a_c, b_c);
+    axes_from_ratio(a_c, b_c, delta, hertz_ratio(a_c, b_c))
+}
+
+/// [`hertz_axes_from_approach`] with the ratio solution `(k, K, E)` already known.
+fn axes_from_ratio(a_c: f64, b_c: f64, delta: f64, (k, kk, ee): (f64, f64, f64)) -> (f64, f64) {
     let a_s = a_c.min(b_c);
     let e2 = 1.0 - k * k;
     let major2 = if e2 < 1e-10 {
@@ -628,16 +632,33 @@ pub(crate) fn hertz_from_approach(
     delta: f64,
     e_star: f64,
 ) -> (f64, f64, f64, f64) {
-    let (ax, by) = hertz_axes_from_approach(a_c, b_c, delta);
-    let (k, kk, _) = hertz_ratio(a_c, b_c);
-    let _ = k;
+    let ratio = hertz_ratio(a_c, b_c);
+    let (ax, by) = axes_from_ratio(a_c, b_c, delta, ratio);
+    let kk = ratio.1;
     let minor = ax.min(by);
     let p0 = delta * e_star / (minor * kk);
     (ax, by, 2.0 / 3.0 * PI * ax * by * p0, p0)
 }
 
-/// Semi-axis ratio k = minor/major ≤ 1 and K, E at e² = 1 − k².
+/// Semi-axis ratio k = minor/major ≤ 1 and K, E at e² = 1 − k². The last curvature pair's
+/// solution is kept per thread: a normal solve calls this at the same curvatures on every
+/// iteration of its approach search.
 fn hertz_ratio(a_c: f64, b_c: f64) -> (f64, f64, f64) {
+    thread_local! {
+        static LAST: std::cell::Cell<(f64, f64, (f64, f64, f64))> =
+            const { std::cell::Cell::new((f64::NAN, f64::NAN, (0.0, 0.0, 0.0))) };
+    }
+    let (la, lb, r) = LAST.with(|c| c.get());
+    if la == a_c && lb == b_c {
+        return r;
+    }
+    let r = hertz_ratio_solve(a_c, b_c);
+    LAST.with(|c| c.set((a_c, b_c, r)));
+    r
+}
+
+/// [`hertz_ratio`] without the cache.
+fn hertz_ratio_solve(a_c: f64, b_c: f64) -> (f64, f64, f64) {
     let (a_s, a_l) = (a_c.min(b_c), a_c.max(b_c));
     let ratio = a_l / a_s;
     if ratio < 1.0 + 1e-9 {
@@ -647,16 +668,46 @@ fn hertz_ratio(a_c: f64, b_c: f64) -> (f64, f64, f64) {
         let (kk, ee) = elliptic_ke_kc(k);
         (ee / (k * k) - kk) / (kk - ee) - ratio
     };
+    // f falls as k rises; root in u = ln k on [ln 1e-8, ln(1 − 1e-12)] by the Illinois
+    // variant of false position (superlinear, bracketed: ~10 evaluations of K, E instead of
+    // the 80 of a bisection to the same 1e-15 in u)
     let (mut lo, mut hi) = (1e-8f64.ln(), (1.0f64 - 1e-12).ln());
-    for _ in 0..80 {
-        let m = 0.5 * (lo + hi);
-        if f(m.exp()) > 0.0 {
-            lo = m;
-        } else {
-            hi = m;
+    let (mut glo, mut ghi) = (f(lo.exp()), f(hi.exp()));
+    let u = if glo.is_nan() || glo <= 0.0 {
+        lo
+    } else if ghi.is_nan() || ghi >= 0.0 {
+        hi
+    } else {
+        let mut side = 0i8;
+        let mut u = 0.5 * (lo + hi);
+        for _ in 0..200 {
+            u = (lo * ghi - hi * glo) / (ghi - glo);
+            let gu = f(u.exp());
+            if gu == 0.0 {
+                break;
+            }
+            if gu > 0.0 {
+                lo = u;
+                glo = gu;
+                if side == -1 {
+                    ghi *= 0.5;
+                }
+                side = -1;
+            } else {
+                hi = u;
+                ghi = gu;
+                if side == 1 {
+                    glo *= 0.5;
+                }
+                side = 1;
+            }
+            if hi - lo <= 1e-15 * (1.0 + u.abs()) {
+                break;
+            }
         }
-    }
-    let k = (0.5 * (lo + hi)).exp();
+        u
+    };
+    let k = u.exp();
     let (kk, ee) = elliptic_ke_kc(k);
     (k, kk, ee)
 }
@@ -776,6 +827,39 @@ pub fn elliptic_gap(inv_rx_1pm: f64, inv_ry_1pm: f64, half_width_m: f64, n: usiz
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The Illinois root of the ellipse-ratio equation against an 80-step bisection (the
+    /// former solver, exact to the last bit of u = ln k) over curvature ratios 1.001–1e4:
+    /// k within 1e-13 relative, and the equation's residual within 1e-11 of the ratio.
+    #[test]
+    fn hertz_ratio_root_matches_bisection() {
+        for &ratio in &[1.001, 1.05, 1.5, 2.0, 3.7, 10.0, 42.0, 300.0, 1e4] {
+            let f = |k: f64| {
+                let (kk, ee) = elliptic_ke_kc(k);
+                (ee / (k * k) - kk) / (kk - ee) - ratio
+            };
+            let (mut lo, mut hi) = (1e-8f64.ln(), (1.0f64 - 1e-12).ln());
+            for _ in 0..80 {
+                let m = 0.5 * (lo + hi);
+                if f(m.exp()) > 0.0 {
+                    lo = m;
+                } else {
+                    hi = m;
+                }
+            }
+            let k_ref = (0.5 * (lo + hi)).exp();
+            let (k, _, _) = hertz_ratio(1.0, ratio);
+            assert!(
+                (k - k_ref).abs() <= 1e-13 * k_ref,
+                "ratio {ratio}: {k} vs {k_ref}"
+            );
+            assert!(
+                f(k).abs() <= 1e-11 * ratio,
+                "ratio {ratio}: residual {}",
+                f(k)
+            );
+        }
+    }
 
     /// contact-models.md §11.11 (checked there against quadrature to 1e-6).
     #[test]

@@ -9,12 +9,14 @@
 //!
 //! # Contact models (`PassOptions::normal_model`, `tangential_model`)
 //! Hertz + FASTSIM is the default, KP + FaStrip the option. Measured with
-//! `examples/pass_bench.rs` (Model-III, four flexible wheelsets, both rails modal, S1002 on
-//! 60E1, Δt = 1e-4 s, CPU time of the process): Hertz+FASTSIM 1.54, Hertz+FaStrip 0.84,
-//! KP+FASTSIM 0.86, KP+FaStrip 0.59 simulated s per CPU s. KP+FaStrip is 2.6× slower and
-//! below real time, which issue 4 rules out ("never slower than real time"), so it is not
-//! the default until the KP solve (40 % of its cost: the per-strip 1/r integrals) and
-//! FaStrip's extra FASTSIM pass are made cheaper. On a tread contact the two agree: on the
+//! `polywear simulate paper-polygon-model-iii` (Model-III, four flexible wheelsets, both
+//! rails modal to 2 kHz, S1002 on CHN60, Δt = 1e-4 s, one thread, December 2026): Hertz +
+//! FASTSIM 1.1–1.3 simulated s per wall s; KP + FASTSIM 0.65, KP + FaStrip 0.46, MKP-Yaw +
+//! FASTSIM 0.47, MKP-Yaw + FaStrip 0.38. The non-Hertzian options are below real time,
+//! which issue 4 rules out ("never slower than real time"), so they are not the default.
+//! Where their time goes (perf, MKP-Yaw + FaStrip): FaStrip's solve 19 %, the KPEC
+//! ellipse-ratio equation (`kp::hertz_ratio`, solved per patch and step) 14 %, the element
+//! fields for the wear 11 %, the KP patch build 11 %. On a tread contact the two agree: on the
 //! exactly elliptic gap of S1002/60E1's centred curvatures KPEC's normal force is Hertz's
 //! within 0.3 %, KP's (ε = 0.55) within 4.8 %, and F_η/N of KP+FaStrip within 3.8 % of
 //! Hertz+FASTSIM (test `kp_fastrip_vs_hertz_fastsim_tread`). On the real profiles the gap is
@@ -25,46 +27,50 @@
 //! ([`hertz_table`]) instead of two ratio-equation solves per wheel and step.
 //!
 //! # Performance (single thread)
-//! `examples/pass_bench.rs`, Δt = 1e-4 s, conical contact: Model-I 5.2, Model-II 1.8,
-//! Model-III 1.54 simulated s per wall s (was 1.39 before the Hertz table); profile contact
-//! Model-III 1.25 → 1.54 per CPU s. At the scenario default Δt = 5e-5 s (needed by the
-//! track's 3 kHz cut-off) the figures halve (`examples/filter_probe.rs`: 0.8). Where the
-//! time goes (perf, Model-III): the modal track's accelerations and its sleeper sine
-//! transform (FFT) ≈ 30 %, the rail-point evaluations ≈ 9 %, FASTSIM + element fields +
-//! wear ≈ 13 %, the integrator and its finiteness check ≈ 6.5 %, the vehicle ≈ 5 %. The 5×
-//! target needs the track's lateral/torsion modes limited to what the contact needs (a
-//! track-crate option) and Δt back at 1e-4 s.
+//! Model-III polygon pass (above): 0.62 simulated s per wall s in session 2 (Δt = 5e-5 s,
+//! rail modes to 3 kHz, 100 Hz rail-velocity filter), 1.1–1.3 now (Δt = 1e-4 s with the
+//! implicit rail-head creep, 2 kHz, span count even and 7-smooth). The README's main job (20
+//! iterations, the reference pass on a second thread) 118 s → 49 s wall. Where the time goes
+//! (perf, Model-III, Hertz + FASTSIM): the modal track ≈ 35 % (its accelerations 8 %, the
+//! rail-point sums 7 % + the creep correction's projection 2.4 %, the load projections 5.7 %,
+//! the sleeper sine transforms ≈ 9 %, the sin tables 2.6 %), FASTSIM + element fields + wear
+//! ≈ 24 %, the contact geometry table (built once per system) ≈ 8 % of a 2.6 s pass, the
+//! integrator ≈ 4 %, the vehicle ≈ 3 %. The 5 simulated s per wall s of the issue are not
+//! reached; the next factors are structural: the beam spans the whole pass (≈ 100 m for a
+//! 12 m vehicle), and its 573 torsion modes (of 1206 per rail at 2 kHz) are the largest
+//! family.
 //!
 //! The contact resonance in the time-step check uses the rail's vertical point mass measured
-//! on the track model at construction (`CoupledSystem::rail_point_mass_kg`: 32 kg on the
-//! default modal track with its 3 kHz cut-off, 39 kg at 2 kHz), not a guessed 30 kg. It is not
-//! the limit that matters in practice: at Δt = 1e-4 s with a 2.8 kHz track cut-off (declared
-//! 2805 Hz, inside the check) the profile-contact Model-III still blows up within 2 ms of
-//! settling, and at 2 kHz the round-wheel lateral creepage already sits in a 4.8e-3 limit
-//! cycle: the lateral creep-damper loop on the rail head (next section) sets the step, which
-//! is why the scenario default is 5e-5 s.
+//! on the track model at construction (`CoupledSystem::rail_point_mass_kg`: 39 kg on the
+//! default modal track with its 2 kHz cut-off, 32 kg at 3 kHz), not a guessed 30 kg.
 //!
-//! # The rail lateral-velocity filter
-//! `PassOptions::rail_lateral_velocity_filter_hz` (100 Hz) low-passes the rail's lateral and
-//! longitudinal velocity where it enters the creepages. Without it (0) the explicit creep
-//! damper on the rail head's small modal mass is unstable even at Δt = 5e-5 s
-//! (`examples/filter_probe.rs`, round wheels, smooth track: max |η| = 6.3e-2 without, 3.7e-3
-//! at 500 Hz, 1.4e-6 at 100 Hz). Its effect on the rail's share of the creepage (first-order
-//! low-pass `1/(1 + j f/f_c)`): gain 0.78 and −39° at 80 Hz, 0.71 and −45° at 100 Hz, 0.61 and
-//! −52° at 130 Hz. The wheel's own velocities (rigid and flexible) are not filtered. Not yet
-//! fixed: the proper treatment is a semi-implicit creep damping of the rail head (per wheel,
-//! rank one: `v ← v* − Δt c M⁻¹Φ (Φᵀv*)/(1 + Δt c ΦᵀM⁻¹Φ)` with Φ the rail modes' lateral
-//! shapes at the contact and `c = ∂F_η/∂η / V`), which needs the track crate to expose the
-//! point mode shapes and modal masses at the contact.
+//! # Implicit rail-head creep damping
+//! The creep force acts on the rail head as a damper `c = ∂F/∂η / V` (≈ 5e5 N s/m) on a point
+//! whose modal mass with rail modes to kilohertz is a few kg; explicitly that needs
+//! Δt < 2m/c (at 1e-4 s the explicit loop's lateral creepage locks into a Nyquist cycle,
+//! test `implicit_creep`). The force on the rail uses the rail's velocity at the end of the
+//! step: `F = F_n − c (u_{n+1} − u_n)`, with Zhai's velocity update projected on the contact
+//! direction (`SecondOrderSystem::velocity_update_coefficients`), the rail's inverse point
+//! mass ΦᵀM⁻¹Φ (`TrackModel::point_inverse_mass`, closed form) and the correction applied to
+//! the rail (`TrackModel::add_load_accelerations`) and, opposite, to the wheel — rank one per
+//! contact and direction (x, and the contact tangent with lateral bending, vertical bending
+//! through sin γ and torsion through its lever). It vanishes as Δt → 0 and leaves a steady
+//! creep force unchanged. It replaces the former 100 Hz low-pass of the rail's velocity in
+//! the creepage (`PassOptions::rail_lateral_velocity_filter_hz`, still available, which
+//! switches the correction off), whose attenuation (gain 0.61 at 130 Hz) moved the
+//! fastest-growing order of the seed's Model-III flat case from 18 to 14. Convergence in Δt:
+//! docs/guide/physics.md "Time step and convergence".
 //!
 //! # Seed Figures 7–10 (tests/seed_figures.rs)
 //! On the Fig. 5 polygon at 75 km/h, smooth track, scenario defaults: wheelset (axle-box)
-//! vertical acceleration 80–130 Hz: I 13.3, II 8.6, III 9.3 m/s² rms (seed ordering holds);
-//! lateral creepage std: I 4.1e-5, II 1.8e-5, III 2.1e-5 (holds); vertical force 80–130 Hz:
-//! I 20.1, II 12.4, III 12.8 kN rms — the seed has II and III above I; here the lumped
-//! track's single rail/sleeper mass on the ballast spring under each wheel is a stiffer
-//! support in the band than the continuous modal rail (which spreads the load over several
-//! sleepers), so Model-I's force is the largest (test ignored, not tuned).
+//! vertical acceleration 80–130 Hz: I 13.5, II 8.8, III 9.4 m/s² rms (seed ordering holds);
+//! lateral creepage std: I 4.7e-5, II 3.9e-5, III 6.5e-5 (holds); vertical force 80–130 Hz:
+//! I 20.1, II 12.5, III 12.8 kN rms — the seed has II and III above I; here the lumped
+//! track's single rail/sleeper mass on the ballast spring under each wheel has a real
+//! receptance that crosses zero near 105 Hz, so with the unsprung mass and the contact
+//! spring it makes a wheel–track resonance in the band: its force per unit roughness over
+//! 80–130 Hz is 1.45× the continuous modal rail's (tests/track_receptance.rs), and Model-I's
+//! force is the largest (Fig. 8 test ignored, not tuned).
 //!
 //! ```
 //! use polywear_dynamics::zhai::{check_time_step, SecondOrderSystem, ZhaiIntegrator};

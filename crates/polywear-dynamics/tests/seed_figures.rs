@@ -169,7 +169,8 @@ fn seed_fig7_wheelset_acceleration_80_130hz() {
     // flexible wheelset (Model-I and -III) than with the rigid one (Model-II): the
     // wheelset's first bending modes (81 Hz free-free, raised towards 100 Hz in contact)
     // resonate in that band and move the journals. Ordering only (the seed gives figures,
-    // not values); measured I 13.26, II 8.61, III 9.26 m/s² rms.
+    // not values); measured I 13.51, II 8.82, III 9.38 m/s² rms (Δt 1e-4 s, implicit rail-head
+    // creep; with the former 100 Hz rail-velocity filter at 5e-5 s: 13.26, 8.61, 9.26).
     let [m1, m2, m3] = all_models();
     assert!(
         m1.accel > m2.accel && m3.accel > m2.accel,
@@ -181,16 +182,16 @@ fn seed_fig7_wheelset_acceleration_80_130hz() {
 }
 
 #[test]
-#[ignore = "faithful model disagrees with seed Fig. 8: Model-I's lumped track gives the strongest 80-130 Hz force (measured I 20.1 kN, II 12.4 kN, III 12.8 kN rms)"]
+#[ignore = "faithful model disagrees with seed Fig. 8: Model-I's lumped track gives the strongest 80-130 Hz force (measured I 20.1 kN, II 12.5 kN, III 12.8 kN rms)"]
 fn seed_fig8_vertical_force_80_130hz() {
     // Seed §3.1 (Fig. 8): the vertical wheel/rail force in 80–130 Hz is stronger with the
     // flexible rails (Model-II and -III) than with the lumped track (Model-I). Measured:
-    // I 20.1 kN > III 12.8 kN > II 12.4 kN rms. Mechanism (see the crate docs "Seed
-    // figures"): the lumped track puts a single rail/sleeper mass under each wheel on the
-    // ballast spring, whose coupled resonance with the unsprung mass lies in or near the
-    // band and whose receptance there is lower than the continuous modal rail's (which
-    // spreads the load over several sleepers and radiates it along the rail): a stiffer
-    // support under the same roughness gives the larger force. Not tuned away.
+    // I 20.1 kN > III 12.8 kN > II 12.5 kN rms. Mechanism, measured in
+    // `track_receptance.rs`: the lumped track puts a single rail/sleeper mass under each
+    // wheel on the ballast spring; its real receptance crosses zero near 105 Hz, so with the
+    // unsprung mass and the contact spring a wheel–track resonance sits in the band, and
+    // its force per unit roughness over 80–130 Hz is 1.45× the continuous modal rail's
+    // (which is more compliant and damped there). I/III = 1.57 here. Not tuned away.
     let [m1, m2, m3] = all_models();
     assert!(
         m2.force > m1.force && m3.force > m1.force,
@@ -207,7 +208,9 @@ fn seed_fig10_lateral_creepage_fluctuation() {
     // wheelset (Model-I and -III) than with the rigid one (Model-II): the wheelset's modes
     // carry lateral tread motion (the flexible tread velocity Σψ_k q̇_k of seed Eq. 6 enters
     // the creepage), driven by the polygon's vertical input. Measured standard deviations
-    // I 4.13e-5, II 1.80e-5, III 2.08e-5.
+    // I 4.70e-5, II 3.92e-5, III 6.51e-5 (Δt 1e-4 s, the rail's velocity unfiltered in the
+    // creepage; with the former 100 Hz filter at 5e-5 s: 4.13e-5, 1.80e-5, 2.08e-5 — the
+    // filter hid the rail's own lateral motion from the creepage).
     let [m1, m2, m3] = all_models();
     assert!(
         m1.creep > m2.creep && m3.creep > m2.creep,
