@@ -249,6 +249,27 @@ fn new_user_mistakes_get_exit_2_and_a_way_to_fix_them() {
     .stderr(predicate::str::contains(
         "evolution.tread_band_half_width_m",
     ));
+    // A time step too large for the modes kept (the default 1e-4 s against rail modes to
+    // 3 kHz): bad input before any pass, naming the key and the largest allowed step.
+    for cmd in ["run", "simulate"] {
+        pw().args([
+            cmd,
+            if cmd == "run" {
+                "paper-flat-model-iii"
+            } else {
+                "paper-polygon-model-iii"
+            },
+            "--set",
+            "track.cutoff_frequency_hz=3000",
+        ])
+        .assert()
+        .code(2)
+        .stderr(
+            predicate::str::contains("simulation.time_step_s")
+                .and(predicate::str::contains("allowed"))
+                .and(predicate::str::contains("9.5")),
+        );
+    }
     // A missing file or a misspelt preset.
     pw().args(["run", "no/such/file.toml"])
         .assert()

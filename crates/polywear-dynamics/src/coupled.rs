@@ -701,8 +701,9 @@ pub struct CoupledSystem {
     /// Per wheel: the creep damping of the last evaluation (implicit rail-head creep).
     creep_links: Vec<CreepLink>,
     /// Per wheel: the rail's corrected acceleration at the contact of the last evaluation,
-    /// `[x, along t]`, m/s² (the a_{n−1} term of the next velocity update).
-    creep_prev_acc: Vec<[f64; 2]>,
+    /// `[x, y, z, roll]` (m/s², rad/s²): the a_{n−1} term of the next velocity update,
+    /// projected on that step's directions.
+    creep_prev_acc: Vec<[f64; 4]>,
     /// The velocity-update coefficients (c_a, c_p) of the accelerations being computed.
     velocity_coefficients: (f64, f64),
     correction_loads: Vec<RailLoad>,
@@ -800,7 +801,7 @@ impl CoupledSystem {
             rail_point_mass_kg: 30.0,
             update_filters: true,
             creep_links: vec![CreepLink::default(); 2 * n_w],
-            creep_prev_acc: vec![[0.0; 2]; 2 * n_w],
+            creep_prev_acc: vec![[0.0; 4]; 2 * n_w],
             velocity_coefficients: (options.time_step_s, 0.0),
             correction_loads: Vec::with_capacity(2 * n_w),
             options,
@@ -1319,40 +1320,58 @@ impl CoupledSystem {
     /// inverse point mass `m⁻¹ = ΦᵀM⁻¹Φ`, the increment is
     /// `Δ = Δ* / (1 + c_a c m⁻¹)` with Δ* the explicit prediction, and the correction
     /// `−c Δ` is applied to the rail (and its reaction to the wheel) along the contact
-    /// tangent and along x. Rank one per contact and direction (the contacts' mutual
-    /// point receptances are neglected: the modal sums decay within centimetres). As
+    /// tangent and along x. Rank one per contact and direction: the contacts' mutual point
+    /// receptances are neglected (the modal kernel decays only like 1/(k_max d): at the
+    /// 2.8 m wheelbase a few per cent to ~15 % of the self term depending on the family,
+    /// enough for a stabiliser; the two wheels of a wheelset are on different rails). As
     /// Δt → 0 the correction vanishes (consistent for any c); a steady creep force is not
     /// changed (Δ* = 0). `c` is Kalker's linear coefficient scaled by the secant
     /// saturation of the contact's force.
     fn implicit_creep_correction(&mut self, at: &mut [f64]) {
+        if self.rail_filter_alpha < 1.0 || !self.options.implicit_rail_creep {
+            return;
+        }
         let (c_a, c_p) = self.velocity_coefficients;
         self.correction_loads.clear();
         for wi in 0..self.creep_links.len() {
             let l = self.creep_links[wi];
+            let side = Side::BOTH[l.side];
+            let a = self.track.project_point(at, wi, side, l.x_m);
             if !l.active {
+                // out of contact: no correction, but the rail's acceleration at the contact
+                // is kept as the a_{n−1} of the step that regains it
+                self.creep_prev_acc[wi] = a;
                 continue;
             }
-            let side = Side::BOTH[l.side];
-            let [a_x, a_y, a_z, a_roll] = self.track.project_point(at, wi, side, l.x_m);
+            let [a_x, a_y, a_z, a_roll] = a;
             let a_t = l.cos_g * a_y + l.sin_g * a_z + l.lever_m * a_roll;
             let im = self.track.point_inverse_mass(wi, side, l.x_m);
             let m_inv_x = im[0];
             let m_inv_t = l.cos_g * l.cos_g * im[1]
                 + l.sin_g * l.sin_g * im[2]
                 + l.lever_m * l.lever_m * im[3];
-            let prev = self.creep_prev_acc[wi];
-            let d_x = (c_a * a_x - c_p * prev[0]) / (1.0 + c_a * l.c_x * m_inv_x);
-            let d_t = (c_a * a_t - c_p * prev[1]) / (1.0 + c_a * l.c_t * m_inv_t);
+            // a_{n−1} (corrected, per direction) projected on this step's directions
+            let p = self.creep_prev_acc[wi];
+            let prev_x = p[0];
+            let prev_t = l.cos_g * p[1] + l.sin_g * p[2] + l.lever_m * p[3];
+            let d_x = (c_a * a_x - c_p * prev_x) / (1.0 + c_a * l.c_x * m_inv_x);
+            let d_t = (c_a * a_t - c_p * prev_t) / (1.0 + c_a * l.c_t * m_inv_t);
             let df_x = -l.c_x * d_x;
             let df_t = -l.c_t * d_t;
-            self.creep_prev_acc[wi] = [a_x + m_inv_x * df_x, a_t + m_inv_t * df_t];
             let f_rail = [df_x, df_t * l.cos_g, df_t * l.sin_g];
+            let m_rail = l.lever_m * df_t;
+            self.creep_prev_acc[wi] = [
+                a_x + im[0] * f_rail[0],
+                a_y + im[1] * f_rail[1],
+                a_z + im[2] * f_rail[2],
+                a_roll + im[3] * m_rail,
+            ];
             self.correction_loads.push(RailLoad {
                 wheel: wi,
                 side,
                 x_m: l.x_m,
                 force_n: f_rail,
-                moment_x_nm: l.lever_m * df_t,
+                moment_x_nm: m_rail,
             });
             let f_wheel = [-f_rail[0], -f_rail[1], -f_rail[2]];
             self.vehicle.generalized_force_at(
@@ -1427,7 +1446,7 @@ impl CoupledSystem {
         self.t_offset_s = 0.0;
         self.rail_vy_filtered.iter_mut().for_each(|v| *v = 0.0);
         self.rail_vx_filtered.iter_mut().for_each(|v| *v = 0.0);
-        self.creep_prev_acc.iter_mut().for_each(|a| *a = [0.0; 2]);
+        self.creep_prev_acc.iter_mut().for_each(|a| *a = [0.0; 4]);
         // Fresh contact solvers too: their element layouts are cached and rescaled from the
         // last patch built, so a reused solver gives results that differ in the last bits
         // from a fresh one (a resumed run, which builds a new system, then drifted from an

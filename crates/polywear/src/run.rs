@@ -257,6 +257,20 @@ pub fn build_system_at(
         options,
     )
     .map_err(|e| RunError::Input(e.to_string()))?;
+    // a step too large for the modes kept is bad input (exit 2), found before any pass
+    let f_max = sys.highest_frequency_hz();
+    if let Err(polywear_dynamics::DynamicsError::TimeStep {
+        dt_s,
+        f_max_hz,
+        allowed_s,
+        ..
+    }) = polywear_dynamics::zhai::check_time_step(sc.simulation.time_step_s, f_max)
+    {
+        return Err(RunError::Input(format!(
+            "simulation.time_step_s = {dt_s:e}: too large for the highest frequency kept,              {f_max_hz:.1} Hz (rail modes to track.cutoff_frequency_hz = {} Hz, the wheelset's              modes, the contact spring); allowed: 0 < time_step_s <= {allowed_s:.3e} s              (Zhai's explicit method with its margin), or lower track.cutoff_frequency_hz",
+            sc.track.cutoff_frequency_hz
+        )));
+    }
     Ok((sys, length))
 }
 
