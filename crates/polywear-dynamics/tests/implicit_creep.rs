@@ -9,29 +9,14 @@
 //! correction leaves a steady creep force unchanged (traction); and the creepage converges
 //! as Δt falls.
 
-use polywear_contact::geometry::{ContactGeometryTable, WheelsetSetup};
-use polywear_contact::profile::Profile;
+mod common;
 use polywear_dynamics::coupled::{
-    required_track_length_m, ChannelRecorder, CoupledSystem, Flexibility, PassOptions,
-    ProfileContact, SmoothTrack,
+    required_track_length_m, ChannelRecorder, CoupledSystem, Flexibility, PassOptions, SmoothTrack,
 };
 use polywear_track::{modal::ModalTrack, TrackParams};
 use polywear_vehicle::{LocomotiveParams, VehicleModel, WheelsetParams};
 
-fn s1002_chn60(tp: &TrackParams) -> ProfileContact {
-    let table = ContactGeometryTable::build(
-        &Profile::builtin("S1002-D1250").unwrap(),
-        &Profile::builtin("CHN60").unwrap(),
-        &WheelsetSetup {
-            track_gauge_m: tp.gauge_m,
-            rail_cant_rad: tp.rail_cant_rad,
-            nominal_radius_m: 3.927 / (2.0 * std::f64::consts::PI),
-            ..WheelsetSetup::default()
-        },
-    )
-    .unwrap();
-    ProfileContact::new(table, 2.06e11, 0.28).unwrap()
-}
+use common::s1002_chn60;
 
 /// One Model-II pass (rigid wheelsets, modal rails to 2 kHz, smooth track) at 70 km/h:
 /// the recorded lateral and longitudinal creepage of wheel 1l.

@@ -12,11 +12,10 @@
 //! sideways at V·α) rolls without lateral slip.
 
 use polywear_common::Side;
-use polywear_contact::geometry::{ContactGeometryTable, WheelsetSetup};
-use polywear_contact::profile::Profile;
+mod common;
 use polywear_dynamics::coupled::{
     required_track_length_m, ChannelRecorder, CoupledSystem, Flexibility, PassOptions,
-    ProfileContact, RailIrregularity,
+    RailIrregularity,
 };
 use polywear_track::{modal::ModalTrack, TrackParams};
 use polywear_vehicle::{LocomotiveParams, VehicleModel, WheelsetParams};
@@ -61,20 +60,7 @@ impl RailIrregularity for Ramp {
     }
 }
 
-fn s1002_chn60(tp: &TrackParams) -> ProfileContact {
-    let table = ContactGeometryTable::build(
-        &Profile::builtin("S1002-D1250").unwrap(),
-        &Profile::builtin("CHN60").unwrap(),
-        &WheelsetSetup {
-            track_gauge_m: tp.gauge_m,
-            rail_cant_rad: tp.rail_cant_rad,
-            nominal_radius_m: 3.927 / (2.0 * std::f64::consts::PI),
-            ..WheelsetSetup::default()
-        },
-    )
-    .unwrap();
-    ProfileContact::new(table, 2.06e11, 0.28).unwrap()
-}
+use common::s1002_chn60;
 
 /// Peak |F − F_end| of wheel 1l's lateral force over `[t0, t1)`, N, with F_end the mean
 /// over the last 0.5 s.

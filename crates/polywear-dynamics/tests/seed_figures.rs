@@ -10,11 +10,10 @@
 //! switch-on transient. Nothing is tuned: every parameter is the library default.
 
 use polywear_common::Side;
-use polywear_contact::geometry::{ContactGeometryTable, WheelsetSetup};
-use polywear_contact::profile::Profile;
+mod common;
 use polywear_dynamics::coupled::{
     required_track_length_m, ChannelRecorder, CoupledSystem, Flexibility, HarmonicWheel,
-    PassOptions, ProfileContact, SmoothTrack, WheelSurface,
+    PassOptions, SmoothTrack, WheelSurface,
 };
 use polywear_track::{lumped::LumpedTrack, modal::ModalTrack, TrackModel, TrackParams};
 use polywear_vehicle::{wheelset_modes, LocomotiveParams, VehicleModel, WheelsetParams};
@@ -104,19 +103,7 @@ fn polygon_pass(flex: Flexibility) -> Figures {
             ModalTrack::new(&tp, required_track_length_m(&v, &tp, &opts).unwrap()).unwrap(),
         ),
     };
-    let r0 = 3.927 / (2.0 * std::f64::consts::PI);
-    let table = ContactGeometryTable::build(
-        &Profile::builtin("S1002-D1250").unwrap(),
-        &Profile::builtin("CHN60").unwrap(),
-        &WheelsetSetup {
-            track_gauge_m: tp.gauge_m,
-            rail_cant_rad: tp.rail_cant_rad,
-            nominal_radius_m: r0,
-            ..WheelsetSetup::default()
-        },
-    )
-    .unwrap();
-    let geom = Box::new(ProfileContact::new(table, 2.06e11, 0.28).unwrap());
+    let geom = Box::new(common::s1002_chn60(&tp));
     let mut sys = CoupledSystem::new(flex, v, track, geom, Box::new(SmoothTrack), opts).unwrap();
     let wheel = HarmonicWheel {
         circumference_m: 3.927,
