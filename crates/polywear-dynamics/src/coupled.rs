@@ -598,6 +598,7 @@ enum Channel {
     Spin(usize, Side),
     WearNumber(usize, Side),
     RailDispZ(usize, Side),
+    RailAccelZ(usize, Side),
     ContactAngle(usize, Side),
     ContactY(usize, Side),
     LateralShift(usize),
@@ -845,6 +846,7 @@ impl CoupledSystem {
                     "spin",
                     "wear_number",
                     "rail_disp_z",
+                    "rail_accel_z",
                     "contact_angle",
                     "contact_y",
                 ] {
@@ -905,7 +907,7 @@ impl CoupledSystem {
                     _ => return Err(bad()),
                 }
             } else {
-                let table: [(&str, ChannelCtor); 10] = [
+                let table: [(&str, ChannelCtor); 11] = [
                     ("axlebox_accel_z_", Channel::AxleboxAccelZ),
                     ("normal_force_", Channel::NormalForce),
                     ("lateral_force_", Channel::LateralForce),
@@ -914,6 +916,7 @@ impl CoupledSystem {
                     ("spin_", Channel::Spin),
                     ("wear_number_", Channel::WearNumber),
                     ("rail_disp_z_", Channel::RailDispZ),
+                    ("rail_accel_z_", Channel::RailAccelZ),
                     ("contact_angle_", Channel::ContactAngle),
                     ("contact_y_", Channel::ContactY),
                 ];
@@ -1393,7 +1396,7 @@ impl CoupledSystem {
 
     fn fill_channels(&mut self, x: &[f64], v: &[f64], a: &[f64]) {
         let nv = self.n_vehicle();
-        let (av, _) = a.split_at(nv);
+        let (av, at) = a.split_at(nv);
         let _ = v;
         for (j, ch) in self.channel_list.iter().enumerate() {
             let c = |w: usize, s: Side| &self.contacts[2 * w + s.index()];
@@ -1416,6 +1419,12 @@ impl CoupledSystem {
                 Channel::Spin(w, s) => c(w, s).creepage[2],
                 Channel::WearNumber(w, s) => c(w, s).wear_number_n,
                 Channel::RailDispZ(w, s) => c(w, s).rail_z_m,
+                Channel::RailAccelZ(w, s) => {
+                    // the rail's vertical acceleration at the wheel's contact point
+                    let wi = 2 * w + s.index();
+                    self.track
+                        .project_point(at, wi, s, self.creep_links[wi].x_m)[2]
+                }
                 Channel::ContactAngle(w, s) => c(w, s).contact_angle_rad,
                 Channel::ContactY(w, s) => c(w, s).contact_y_m,
                 Channel::LateralShift(w) => c(w, Side::Left).shift_m,

@@ -6,7 +6,7 @@
 //! wheelset, on each model. The track is smooth (irregularity class 0) so that the 80–130 Hz
 //! content comes from the polygon alone (the presets' FRA class 5 adds broadband input at
 //! the wavelengths of 0.16–0.26 m that is the same for every model); the pass is 3 wheel
-//! revolutions after 0.3 s of settling, at the scenario's default time step 5e-5 s, the first revolution discarded as the polygon's
+//! revolutions after 0.3 s of settling, at the scenario's default time step 1e-4 s, the first revolution discarded as the polygon's
 //! switch-on transient. Nothing is tuned: every parameter is the library default.
 
 use polywear_common::Side;
