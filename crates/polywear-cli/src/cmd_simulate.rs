@@ -110,6 +110,9 @@ pub fn run(args: &Args) -> CliResult {
         polywear::run::RunError::Input(m) => CliError::input(m),
         polywear::run::RunError::Compute(m) => CliError::compute(m),
     })?;
+    for w in &sim.record.warnings {
+        eprintln!("warning: {w}");
+    }
     write_atomic(
         &out.join("channels.csv"),
         sim.record.channels_csv().as_bytes(),

@@ -270,7 +270,23 @@ fn new_user_mistakes_get_exit_2_and_a_way_to_fix_them() {
                 .and(predicate::str::contains("9.5")),
         );
     }
-    // A missing file or a misspelt preset.
+    // The creep-force loop's limit cycle at low speed without the step scaling: a failed
+    // computation (exit 1) that names the cause and the remedy, not silent garbage.
+    pw().args(["simulate", "paper-flat-model-ii", "--out"])
+        .arg(d.path().join("nyquist"))
+        .args([
+            "--set",
+            "operation.speed_kmh=40",
+            "--set",
+            "simulation.step_scaling_speed_kmh=0",
+            "--set",
+            "track.irregularity_class=0",
+            "--set",
+            "evolution.pass_revolutions=3",
+        ])
+        .assert()
+        .code(1)
+        .stderr(predicate::str::contains("Nyquist").and(predicate::str::contains("time_step_s")));
     pw().args(["run", "no/such/file.toml"])
         .assert()
         .code(2)

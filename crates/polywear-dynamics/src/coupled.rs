@@ -544,6 +544,11 @@ pub struct PassSummary {
     pub mean_normal_force_n: Vec<[f64; 2]>,
     /// Steps with at least one wheel out of contact.
     pub loss_of_contact_steps: u64,
+    /// Warnings of the pass: a wheel whose lateral creepage carries a small limit cycle at
+    /// the Nyquist frequency (the creep force's loop through the rail head marginally
+    /// stable at this step and speed), with its amplitude. A developed cycle (amplitude
+    /// above 1e-3, the creepage's own scale) is an error instead.
+    pub warnings: Vec<String>,
 }
 
 /// One contact's linearised creep damping on the rail head, kept by `contact_forces` for
@@ -1586,6 +1591,9 @@ impl CoupledSystem {
         let mut prev_s: Vec<f64> = (0..n_wheels).map(|i| ps.sys.contacts[i].s_m).collect();
         let mut loss = 0u64;
         let c_len = opt.circumference_m;
+        // per wheel: the lateral creepage's last two values, Σ η² and Σ (second difference)²,
+        // to detect a limit cycle of the creep-force loop at the Nyquist frequency
+        let mut nyq = vec![NyquistMonitor::default(); n_wheels];
         for k in 1..=steps {
             integ.step(&mut ps).map_err(label)?;
             let t = integ.time_s();
@@ -1599,6 +1607,13 @@ impl CoupledSystem {
                 prev_s[i] = c.s_m;
                 sum_n[i] += c.normal_n;
                 lost |= c.normal_n <= 0.0;
+                if c.normal_n > 0.0 {
+                    nyq[i].add(c.creepage[1]);
+                } else {
+                    // out of contact: the creepage is kinematic only; restart the
+                    // differences after the wheel lands
+                    nyq[i].break_sequence();
+                }
                 observer.wheel_step(&WheelStep {
                     wheelset: i / 2,
                     side: Some(if i % 2 == 0 { Side::Left } else { Side::Right }),
@@ -1618,6 +1633,38 @@ impl CoupledSystem {
                 observer.channels(t, &ps.sys.channel_values);
             }
         }
+        let mut warnings = Vec::new();
+        for (i, m) in nyq.iter().enumerate() {
+            let Some((ratio, amp)) = m.limit_cycle() else {
+                continue;
+            };
+            let what = format!(
+                "the lateral creepage of wheel {}{} carries a limit cycle at the Nyquist \
+                 frequency {:.0} Hz (amplitude {amp:.1e}, {ratio:.2} of its step-to-step \
+                 change): the creep force's loop through the rail head is {} at this step and \
+                 speed ({:.1} km/h, time step {:.1e} s; the loop's gain grows as Δt/V)",
+                i / 2 + 1,
+                if i % 2 == 0 { 'l' } else { 'r' },
+                0.5 / opt.time_step_s,
+                if amp > NYQUIST_DEVELOPED {
+                    "unstable"
+                } else {
+                    "marginally stable"
+                },
+                opt.speed_kmh,
+                opt.time_step_s
+            );
+            if amp > NYQUIST_DEVELOPED {
+                return Err(DynamicsError::Blowup {
+                    step: n_settle_steps + steps,
+                    time_s: t_settle + steps as f64 * opt.time_step_s,
+                    cause: format!("{what}. Likely cause: the time step is too large for this speed; lower simulation.time_step_s"),
+                });
+            }
+            warnings.push(format!(
+                "{what}; a smaller simulation.time_step_s removes it"
+            ));
+        }
         let mean: Vec<[f64; 2]> = (0..n_wheels / 2)
             .map(|w| [sum_n[2 * w] / steps as f64, sum_n[2 * w + 1] / steps as f64])
             .collect();
@@ -1628,6 +1675,7 @@ impl CoupledSystem {
             settled_wheel_loads_n: settled,
             mean_normal_force_n: mean,
             loss_of_contact_steps: loss,
+            warnings,
         })
     }
 
@@ -1698,6 +1746,82 @@ pub fn required_track_length_m(
     let s = track.sleeper_spacing_m;
     let spans = (l / s - 1e-9).ceil().max(4.0) as usize;
     Ok(polywear_track::params::next_even_smooth(spans) as f64 * s)
+}
+
+/// Windowed check of one wheel's lateral creepage for a limit cycle at the Nyquist
+/// frequency. Per window of [`NYQUIST_WINDOW`] steps in contact: the phase-coherent Nyquist
+/// amplitude `A = |Σ (−1)^k η_k| / n` against half the rms step-to-step change
+/// `D = rms(η_k − η_{k−1}) / 2`. A cycle A(−1)^k gives A/D = 1 whatever else the signal
+/// carries at low frequency; content in the wear band or a physical high-frequency
+/// vibration (686 Hz seen on a 40 dB polygon at 60 km/h) has A/D ≪ 1 (a sine at ωΔt ≤ 0.4
+/// puts < 1e-2 of its amplitude into A over a window). Loss of contact breaks the sequence.
+#[derive(Clone, Copy, Debug, Default)]
+struct NyquistMonitor {
+    last: f64,
+    /// Values since the last gap (the step-to-step change needs one before).
+    run: u64,
+    sign: f64,
+    w_alt: f64,
+    w_d1: f64,
+    w_n: u32,
+    /// Worst window so far: (A/D, A).
+    worst: (f64, f64),
+}
+
+/// Steps per window of the Nyquist check (25.6 ms at Δt = 1e-4 s).
+const NYQUIST_WINDOW: u32 = 256;
+
+/// A Nyquist cycle above this amplitude (the scale of a tangent-track creepage itself) stops
+/// the pass with an error; below it (and above [`NYQUIST_FLOOR`]) it is a warning.
+const NYQUIST_DEVELOPED: f64 = 1e-3;
+
+/// Nyquist amplitudes below this are not reported: a stable pass carries a coherent
+/// residual of about 2e-6 (1 % of a tangent-track creepage of 3e-4, harmless for the wear);
+/// the weakest harmful cycle seen was 1.6e-5–8e-5.
+const NYQUIST_FLOOR: f64 = 1e-5;
+
+impl NyquistMonitor {
+    /// Forget the current window (a gap in the sequence).
+    fn break_sequence(&mut self) {
+        self.run = 0;
+        self.w_alt = 0.0;
+        self.w_d1 = 0.0;
+        self.w_n = 0;
+    }
+    fn add(&mut self, eta: f64) {
+        if self.run == 0 {
+            self.last = eta;
+            self.sign = 1.0;
+            self.run = 1;
+            return;
+        }
+        let d1 = eta - self.last;
+        self.last = eta;
+        self.run += 1;
+        self.sign = -self.sign;
+        self.w_alt += self.sign * eta;
+        self.w_d1 += d1 * d1;
+        self.w_n += 1;
+        if self.w_n == NYQUIST_WINDOW {
+            let n = f64::from(NYQUIST_WINDOW);
+            let a = self.w_alt.abs() / n;
+            let d = (self.w_d1 / n).sqrt() / 2.0;
+            if d > 0.0 && a / d > self.worst.0 && a > NYQUIST_FLOOR {
+                self.worst = (a / d, a);
+            }
+            self.w_alt = 0.0;
+            self.w_d1 = 0.0;
+            self.w_n = 0;
+        }
+    }
+    /// `(A/D, A)` of the worst window when A/D > 0.4 and A > [`NYQUIST_FLOOR`]. Measured on
+    /// the seed's flat case (class 5): stable passes have no window above the floor at 40–70
+    /// km/h, 0.28 at 120 km/h, 0.23 with a 40 dB polygon losing contact at 60 km/h; the
+    /// weakest cycle seen (Model-III, 60 km/h, Δt = 1e-4 s without the step scaling) 0.57
+    /// (A = 4.1e-5), a developed one (40 km/h) 1.0 (A = 3.6e-3).
+    fn limit_cycle(&self) -> Option<(f64, f64)> {
+        (self.worst.0 > 0.4).then_some(self.worst)
+    }
 }
 
 /// Kalker's linear creep coefficients of a patch, `[G a b C11, G a b C22, |T_lin|]`, with
@@ -1865,6 +1989,38 @@ mod tests {
 
     fn conical() -> Box<ConicalContact> {
         Box::new(ConicalContact::new(ConicalGeometry::default()).unwrap())
+    }
+
+    /// The Nyquist check: a 300 Hz creepage (the top of the wear band) of 1e-4 at
+    /// Δt = 1e-4 s puts A/D ≈ 1e-3 into the check: no cycle; the same plus an alternating
+    /// 1e-5 (10 % of it): a cycle, amplitude recovered within 5 % (the sine leaks < 5e-7 into
+    /// A); a gap (loss of contact) restarts the window; a signal at round-off: never.
+    #[test]
+    fn nyquist_monitor_separates_the_wear_band_from_a_limit_cycle() {
+        let dt = 1e-4;
+        let w = 2.0 * std::f64::consts::PI * 300.0;
+        let mut band = NyquistMonitor::default();
+        let mut cycle = NyquistMonitor::default();
+        let mut tiny = NyquistMonitor::default();
+        for k in 0..20000 {
+            let e = 1e-4 * (w * k as f64 * dt).sin();
+            let alt = if k % 2 == 0 { 1e-5 } else { -1e-5 };
+            band.add(e);
+            if k % 1000 == 500 {
+                cycle.break_sequence();
+            } else {
+                cycle.add(e + alt);
+            }
+            tiny.add(1e-9 * (e * 1e4 + alt * 1e5));
+        }
+        assert!(band.limit_cycle().is_none(), "{:?}", band.worst);
+        assert!(band.worst.0 < 0.05, "{:?}", band.worst);
+        let (ratio, amp) = cycle
+            .limit_cycle()
+            .expect("the alternating part is a cycle");
+        assert!(ratio > 0.5, "{ratio}");
+        assert!((amp / 1e-5 - 1.0).abs() < 0.05, "{amp}");
+        assert!(tiny.limit_cycle().is_none());
     }
 
     #[test]

@@ -21,6 +21,16 @@ use common::s1002_chn60;
 /// One Model-II pass (rigid wheelsets, modal rails to 2 kHz, smooth track) at 70 km/h:
 /// the recorded lateral and longitudinal creepage of wheel 1l.
 fn pass(dt: f64, implicit: bool, traction_nm: f64, revolutions: u32) -> (Vec<f64>, Vec<f64>) {
+    try_pass(dt, implicit, traction_nm, revolutions).unwrap()
+}
+
+/// [`pass`], with the pass's error.
+fn try_pass(
+    dt: f64,
+    implicit: bool,
+    traction_nm: f64,
+    revolutions: u32,
+) -> Result<(Vec<f64>, Vec<f64>), polywear_dynamics::DynamicsError> {
     let tp = TrackParams {
         irregularity_class: 0,
         cutoff_frequency_hz: 2000.0,
@@ -53,8 +63,8 @@ fn pass(dt: f64, implicit: bool, traction_nm: f64, revolutions: u32) -> (Vec<f64
     )
     .unwrap();
     let mut rec = ChannelRecorder::default();
-    sys.run_pass(&[], &mut rec).unwrap();
-    (rec.column(0), rec.column(1))
+    sys.run_pass(&[], &mut rec)?;
+    Ok((rec.column(0), rec.column(1)))
 }
 
 /// Amplitude of the Nyquist-frequency component (−1)^k of the last `n` samples.
@@ -72,22 +82,19 @@ fn mean(s: &[f64]) -> f64 {
     s.iter().sum::<f64>() / s.len() as f64
 }
 
-/// At Δt = 1e-4 s, explicit: the lateral creepage carries a Nyquist limit cycle (measured
-/// amplitude 8.7e-2 over the last 2000 steps, larger than the creepage itself); implicit:
-/// none (measured 8.8e-11, round-off on the smooth track). Asserted: the explicit one above
-/// 5e-6 and the implicit one below 5e-8, each two to three orders of magnitude from its
-/// measured value and from the other.
+/// At Δt = 1e-4 s, explicit: the lateral creepage locks into a limit cycle at the Nyquist
+/// frequency (amplitude 8.7e-2 over the last 2000 steps before the pass's own check was
+/// added, larger than the creepage itself), which the pass now stops with an error naming
+/// the cycle; implicit: none (measured 8.8e-11, round-off on the smooth track). Asserted:
+/// the explicit pass fails with the Nyquist cause, the implicit one's Nyquist amplitude is
+/// below 5e-8, far below the check's 1e-5 floor.
 #[test]
 fn explicit_rail_creep_is_unstable_at_1e_4_s_and_the_implicit_correction_is_not() {
-    let (explicit, _) = pass(1e-4, false, 0.0, 2);
+    let e = try_pass(1e-4, false, 0.0, 2).expect_err("the explicit loop should be unstable");
+    assert!(e.to_string().contains("Nyquist"), "{e}");
     let (implicit, _) = pass(1e-4, true, 0.0, 2);
-    let ne = nyquist_amplitude(&explicit, 2000);
     let ni = nyquist_amplitude(&implicit, 2000);
-    println!("Nyquist amplitude of the lateral creepage: explicit {ne:.2e}, implicit {ni:.2e}");
-    assert!(
-        ne > 5e-6,
-        "the explicit loop should be unstable here: {ne:e}"
-    );
+    println!("explicit: {e}\nNyquist amplitude of the lateral creepage, implicit: {ni:.2e}");
     assert!(
         ni < 5e-8,
         "the implicit correction left a Nyquist cycle: {ni:e}"

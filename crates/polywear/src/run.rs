@@ -173,7 +173,7 @@ pub fn pass_options(sc: &Scenario, channels: Vec<String>) -> PassOptions {
     let v = sc.operation.speed_m_s();
     PassOptions {
         speed_kmh: sc.operation.speed_kmh,
-        time_step_s: sc.simulation.time_step_s,
+        time_step_s: pass_time_step_s(sc),
         friction: sc.operation.friction,
         settle_time_s: sc.evolution.settling_distance_m / v,
         revolutions: sc.evolution.pass_revolutions,
@@ -191,6 +191,23 @@ pub fn pass_options(sc: &Scenario, channels: Vec<String>) -> PassOptions {
             sc.evolution.tread_band_half_width_m
         },
         ..PassOptions::default()
+    }
+}
+
+/// The time step of a pass at the scenario's speed: `simulation.time_step_s`, scaled by
+/// `V / simulation.step_scaling_speed_kmh` below that speed. The creep force damps the
+/// rail head with c ∝ 1/V, and the implicit correction is linearised (Kalker's coefficient
+/// with the secant saturation), so what it leaves of the explicit loop grows as Δt/V:
+/// measured on the seed's flat case (Model-III, Δt = 1e-4 s), a limit cycle at the Nyquist
+/// frequency from about 60 km/h down (weak at 60, developed at 40), none at 65 km/h and
+/// above. Keeping Δt/V at or below its 70 km/h value removes it (40 km/h at 5e-5 s: none).
+pub fn pass_time_step_s(sc: &Scenario) -> f64 {
+    let dt = sc.simulation.time_step_s;
+    let v_ref = sc.simulation.step_scaling_speed_kmh;
+    if v_ref > 0.0 && sc.operation.speed_kmh < v_ref {
+        dt * sc.operation.speed_kmh / v_ref
+    } else {
+        dt
     }
 }
 
@@ -264,10 +281,10 @@ pub fn build_system_at(
         f_max_hz,
         allowed_s,
         ..
-    }) = polywear_dynamics::zhai::check_time_step(sc.simulation.time_step_s, f_max)
+    }) = polywear_dynamics::zhai::check_time_step(pass_time_step_s(sc), f_max)
     {
         return Err(RunError::Input(format!(
-            "simulation.time_step_s = {dt_s:e}: too large for the highest frequency kept,              {f_max_hz:.1} Hz (rail modes to track.cutoff_frequency_hz = {} Hz, the wheelset's              modes, the contact spring); allowed: 0 < time_step_s <= {allowed_s:.3e} s              (Zhai's explicit method with its margin), or lower track.cutoff_frequency_hz",
+            "simulation.time_step_s = {dt_s:e}: too large for the highest frequency kept, {f_max_hz:.1} Hz (rail modes to track.cutoff_frequency_hz = {} Hz, the wheelset's modes, the contact spring); allowed: 0 < time_step_s <= {allowed_s:.3e} s (Zhai's explicit method with its margin), or lower track.cutoff_frequency_hz",
             sc.track.cutoff_frequency_hz
         )));
     }
@@ -357,7 +374,7 @@ fn one_pass(
         .iter()
         .map(|w| w.rolled_distance_m())
         .fold(0.0, f64::max);
-    let mut warnings = Vec::new();
+    let mut warnings = summary.warnings.clone();
     if summary.loss_of_contact_steps > 0 {
         warnings.push(format!(
             "{} time steps had at least one wheel out of contact",
