@@ -12,8 +12,12 @@
 //! `polywear simulate paper-polygon-model-iii` (Model-III, four flexible wheelsets, both
 //! rails modal to 2 kHz, S1002 on CHN60, Δt = 1e-4 s, one thread, December 2026): Hertz +
 //! FASTSIM 1.1–1.3 simulated s per wall s; KP + FASTSIM 0.65, KP + FaStrip 0.46, MKP-Yaw +
-//! FASTSIM 0.47, MKP-Yaw + FaStrip 0.38. The non-Hertzian options are below real time,
+//! FASTSIM 0.47, MKP-Yaw + FaStrip 0.43. The non-Hertzian options are below real time,
 //! which issue 4 rules out ("never slower than real time"), so they are not the default.
+//! They also leave a limit cycle of the creep loop at the Nyquist frequency (2e-5–5e-4 in the
+//! lateral creepage at 75 km/h even at 5e-5 s, above 1e-3 at 1e-4 s, which stops the pass):
+//! the implicit rail-head correction's linearised coefficient, summed over the KP patches,
+//! misses the solver's slope (see "Implicit rail-head creep damping").
 //! Where their time goes (perf, MKP-Yaw + FaStrip): FaStrip's solve 19 %, the KPEC
 //! ellipse-ratio equation (`kp::hertz_ratio`, solved per patch and step) 14 %, the element
 //! fields for the wear 11 %, the KP patch build 11 %. On a tread contact the two agree: on the
@@ -60,6 +64,16 @@
 //! switches the correction off), whose attenuation (gain 0.61 at 130 Hz) moved the
 //! fastest-growing order of the seed's Model-III flat case from 18 to 14. Convergence in Δt:
 //! docs/guide/physics.md "Time step and convergence".
+//!
+//! The correction is linearised (Kalker's coefficient times the secant saturation), and with
+//! the rail head's κΔt = cΔt/m ≈ 10–30 what it leaves of the explicit loop must stay within
+//! a few per cent of c; it does at 1e-4 s from about 65 km/h up (c ∝ 1/V), which is why the
+//! scenario layer scales the step by V/70 km/h below 70 km/h. Every pass checks each wheel's
+//! lateral creepage for a phase-coherent Nyquist component (`PassSummary::warnings` above
+//! 1e-5, an error above 1e-3). An exact nonlinear implicit solve per contact (a scalar root
+//! in the rail's end-of-step velocity, with the solver's force) would remove the limit; a
+//! larger coefficient (over-correction) and the solver's numerical tangent (zero in the
+//! relay oscillation between ±μN) were both tried and are worse.
 //!
 //! # Seed Figures 7–10 (tests/seed_figures.rs)
 //! On the Fig. 5 polygon at 75 km/h, smooth track, scenario defaults: wheelset (axle-box)
