@@ -188,9 +188,13 @@ impl EvolutionObserver<PassRecord> for RunWriter {
                 state.iteration
             ));
         }
-        self.manifest
-            .warnings
-            .extend(record.warnings.iter().cloned());
+        let it = state.iteration;
+        self.manifest.warnings.extend(
+            record
+                .warnings
+                .iter()
+                .map(|w| format!("iteration {it}: {w}")),
+        );
         self.manifest.iterations_done = state.iteration;
         self.manifest.simulated_s = state.simulated_time_s;
         self.manifest.wall_s = self.wall_s();
