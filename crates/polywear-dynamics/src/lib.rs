@@ -11,7 +11,7 @@
 //! Hertz + FASTSIM is the default, KP + FaStrip the option. Measured with
 //! `polywear simulate paper-polygon-model-iii` (Model-III, four flexible wheelsets, both
 //! rails modal to 2 kHz, S1002 on CHN60, Δt = 1e-4 s, one thread, December 2026): Hertz +
-//! FASTSIM 1.1–1.3 simulated s per wall s; KP + FASTSIM 0.65, KP + FaStrip 0.46, MKP-Yaw +
+//! FASTSIM 1.4 simulated s per wall s; KP + FASTSIM 0.65, KP + FaStrip 0.46, MKP-Yaw +
 //! FASTSIM 0.47, MKP-Yaw + FaStrip 0.43. The non-Hertzian options are below real time,
 //! which issue 4 rules out ("never slower than real time"), so they are not the default.
 //! They also leave a limit cycle of the creep loop at the Nyquist frequency (2e-5–5e-4 in the
@@ -32,9 +32,9 @@
 //!
 //! # Performance (single thread)
 //! Model-III polygon pass (above): 0.62 simulated s per wall s in session 2 (Δt = 5e-5 s,
-//! rail modes to 3 kHz, 100 Hz rail-velocity filter), 1.1–1.3 now (Δt = 1e-4 s with the
+//! rail modes to 3 kHz, 100 Hz rail-velocity filter), 1.4 now (Δt = 1e-4 s with the
 //! implicit rail-head creep, 2 kHz, span count even and 7-smooth). The README's main job (20
-//! iterations, the reference pass on a second thread) 118 s → 49 s wall. Where the time goes
+//! iterations, the reference pass on a second thread) 118 s → 41–49 s wall. Where the time goes
 //! (perf, Model-III, Hertz + FASTSIM): the modal track ≈ 35 % (its accelerations 8 %, the
 //! rail-point sums 7 % + the creep correction's projection 2.4 %, the load projections 5.7 %,
 //! the sleeper sine transforms ≈ 9 %, the sin tables 2.6 %), FASTSIM + element fields + wear
