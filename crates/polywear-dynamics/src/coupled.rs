@@ -1278,9 +1278,7 @@ impl CoupledSystem {
                     1.0
                 };
                 self.creep_links[wi] = CreepLink {
-                    active: normal > 0.0
-                        && self.rail_filter_alpha >= 1.0
-                        && self.options.implicit_rail_creep,
+                    active: normal > 0.0 && self.implicit_creep_active(),
                     side: i,
                     x_m: x_w,
                     offset,
@@ -1318,6 +1316,12 @@ impl CoupledSystem {
         Ok(())
     }
 
+    /// The implicit rail-head creep correction is used: asked for, and no rail-velocity
+    /// filter (the filter's lag is the alternative stabiliser).
+    fn implicit_creep_active(&self) -> bool {
+        self.options.implicit_rail_creep && self.rail_filter_alpha >= 1.0
+    }
+
     /// Implicit rail-head creep damping (called after the track's accelerations, before
     /// the vehicle's). The creep force acts on the rail head as a damper `c = ∂F/∂η / V`
     /// (≈ 5e5 N s/m laterally) on a point whose modal mass with modes to kilohertz is a few
@@ -1336,7 +1340,7 @@ impl CoupledSystem {
     /// changed (Δ* = 0). `c` is Kalker's linear coefficient scaled by the secant
     /// saturation of the contact's force.
     fn implicit_creep_correction(&mut self, at: &mut [f64]) {
-        if self.rail_filter_alpha < 1.0 || !self.options.implicit_rail_creep {
+        if !self.implicit_creep_active() {
             return;
         }
         let (c_a, c_p) = self.velocity_coefficients;

@@ -320,20 +320,10 @@ impl TrackModel for LumpedTrack {
                 acc[isy] = fy - fb;
             }
         }
-        for ld in loads {
-            if ld.wheel >= self.sides.len() {
-                continue;
-            }
-            let o = ld.wheel * pw;
-            acc[o] += ld.force_n[2];
-            if pw == 6 {
-                acc[o + 1] += ld.force_n[1];
-                acc[o + 2] += ld.moment_x_nm;
-            }
-        }
         for (a, m) in acc.iter_mut().zip(&self.mass) {
             *a /= m;
         }
+        self.add_load_accelerations(loads, acc);
     }
 
     fn add_load_accelerations(&mut self, loads: &[RailLoad], acc: &mut [f64]) {
