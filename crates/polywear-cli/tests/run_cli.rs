@@ -174,6 +174,35 @@ fn simulate_writes_channels_and_summary() {
     assert!((rms - 120e3).abs() < 0.2 * 120e3, "rms normal force {rms}");
 }
 
+/// The non-Hertzian contact (MKP-Yaw + FaStrip) on the seed's polygon case (Model-II, FRA
+/// class 5, 75 km/h, the default 1e-4 s) runs without a Nyquist cycle of the creep-force
+/// loop. With the creep damping's saturation taken as the secant |T|/|T_lin| alone this pass
+/// reported 6–7 wheels with cycles (up to 9e-4 in the lateral creepage on Model-III): under
+/// spin the KPEC patch's force is far below the linear one while FaStrip's slope stays near
+/// it, and the under-estimated damping left the loop explicit. Asserted: success and no
+/// Nyquist warning.
+#[test]
+fn non_hertzian_contact_runs_without_a_nyquist_cycle() {
+    let d = tempfile::tempdir().unwrap();
+    let a = pw()
+        .args(["simulate", "paper-polygon-model-ii", "--out"])
+        .arg(d.path().join("kp"))
+        .args([
+            "--set",
+            "contact.normal_model=\"mkp-yaw\"",
+            "--set",
+            "contact.tangential_model=\"fastrip\"",
+            "--set",
+            "evolution.pass_revolutions=2",
+            "--set",
+            "evolution.settling_distance_m=5",
+        ])
+        .assert()
+        .success();
+    let err = String::from_utf8_lossy(&a.get_output().stderr).to_string();
+    assert!(!err.contains("Nyquist"), "{err}");
+}
+
 #[test]
 fn presets_list_and_show() {
     pw().args(["preset", "list"])
@@ -270,15 +299,14 @@ fn new_user_mistakes_get_exit_2_and_a_way_to_fix_them() {
                 .and(predicate::str::contains("9.5")),
         );
     }
-    // The creep-force loop's limit cycle at low speed without the step scaling: a failed
-    // computation (exit 1) that names the cause and the remedy, not silent garbage.
+    // The creep-force loop's limit cycle when the implicit rail-head creep damping is
+    // replaced by a (weak, 1 kHz) rail-velocity filter: a failed computation (exit 1) that
+    // names the cause and the remedy, not silent garbage.
     pw().args(["simulate", "paper-flat-model-ii", "--out"])
         .arg(d.path().join("nyquist"))
         .args([
             "--set",
-            "operation.speed_kmh=40",
-            "--set",
-            "simulation.step_scaling_speed_kmh=0",
+            "simulation.rail_velocity_filter_hz=1000",
             "--set",
             "track.irregularity_class=0",
             "--set",
@@ -286,7 +314,11 @@ fn new_user_mistakes_get_exit_2_and_a_way_to_fix_them() {
         ])
         .assert()
         .code(1)
-        .stderr(predicate::str::contains("Nyquist").and(predicate::str::contains("time_step_s")));
+        .stderr(
+            predicate::str::contains("Nyquist")
+                .and(predicate::str::contains("rail_velocity_filter_hz"))
+                .and(predicate::str::contains("time_step_s")),
+        );
     pw().args(["run", "no/such/file.toml"])
         .assert()
         .code(2)

@@ -574,6 +574,69 @@ struct CreepLink {
     lever_m: f64,
 }
 
+impl CreepLink {
+    /// The component along the contact tangent t of a rail point vector `[x, y, z, roll]`.
+    fn t_of(&self, v: [f64; 4]) -> f64 {
+        self.cos_g * v[1] + self.sin_g * v[2] + self.lever_m * v[3]
+    }
+}
+
+/// Buffers of the implicit rail-head creep solve (no allocation after the first step).
+#[derive(Clone, Debug, Default)]
+struct CreepWork {
+    /// Explicit rail accelerations at each contact, `[x, y, z, roll]`.
+    acc: Vec<[f64; 4]>,
+    /// The active contacts on the rail being solved.
+    members: Vec<usize>,
+    /// Inverse cross masses between the members, row-major.
+    w: Vec<[f64; 4]>,
+    /// Dense system matrix and right-hand side (then solution).
+    mat: Vec<f64>,
+    rhs: Vec<f64>,
+    /// Correction force per contact, `[along x, along t]`, N.
+    df: Vec<[f64; 2]>,
+}
+
+/// Solve the dense `n × n` system `mat · z = rhs` (row-major) in place by Gaussian
+/// elimination with partial pivoting; `rhs` becomes `z`. The implicit creep matrices
+/// `I + c_a W C` (W positive semi-definite, C ≥ 0 diagonal) are non-singular; a zero pivot
+/// (impossible for them) leaves that unknown at zero.
+fn solve_dense_in_place(mat: &mut [f64], rhs: &mut [f64], n: usize) {
+    for k in 0..n {
+        let piv = (k..n)
+            .max_by(|&i, &j| mat[i * n + k].abs().total_cmp(&mat[j * n + k].abs()))
+            .unwrap_or(k);
+        if piv != k {
+            for c in 0..n {
+                mat.swap(k * n + c, piv * n + c);
+            }
+            rhs.swap(k, piv);
+        }
+        let d = mat[k * n + k];
+        if d == 0.0 {
+            continue;
+        }
+        for i in k + 1..n {
+            let f = mat[i * n + k] / d;
+            if f == 0.0 {
+                continue;
+            }
+            for c in k..n {
+                mat[i * n + c] -= f * mat[k * n + c];
+            }
+            rhs[i] -= f * rhs[k];
+        }
+    }
+    for k in (0..n).rev() {
+        let mut s = rhs[k];
+        for c in k + 1..n {
+            s -= mat[k * n + c] * rhs[c];
+        }
+        let d = mat[k * n + k];
+        rhs[k] = if d == 0.0 { 0.0 } else { s / d };
+    }
+}
+
 /// Per-wheel contact state of the last evaluation.
 #[derive(Clone, Copy, Debug, Default)]
 struct WheelContact {
@@ -713,6 +776,7 @@ pub struct CoupledSystem {
     /// The velocity-update coefficients (c_a, c_p) of the accelerations being computed.
     velocity_coefficients: (f64, f64),
     correction_loads: Vec<RailLoad>,
+    creep_work: CreepWork,
     /// Per wheel: curvatures (A, B) and the Hertz semi-axes (a, b) at 1 N.
     hertz_cache: Vec<(f64, f64, f64, f64)>,
     hertz_table: crate::hertz_table::HertzTable,
@@ -810,6 +874,10 @@ impl CoupledSystem {
             creep_prev_acc: vec![[0.0; 4]; 2 * n_w],
             velocity_coefficients: (options.time_step_s, 0.0),
             correction_loads: Vec::with_capacity(2 * n_w),
+            creep_work: CreepWork {
+                df: vec![[0.0; 2]; 2 * n_w],
+                ..CreepWork::default()
+            },
             options,
         };
         sys.resolve_channels()?;
@@ -1269,14 +1337,14 @@ impl CoupledSystem {
                 let m = [0.0, -sg * sgam * mz, cgam * mz];
                 self.vehicle
                     .generalized_force_at(w, point, offset, f, m, &mut self.f_ext);
-                // the secant of the saturated force over the linear one scales the linear
-                // coefficients (1 in the linear regime, → 0 in full slip)
+                // the creep damping's saturation factor: the larger of the secant |T|/|T_lin|
+                // (the tangent across the force's direction) and the tangent along it for a
+                // Johnson–Vermeulen saturation, (1 − |T|/μN)^(2/3). The secant alone fails
+                // where the linear force is a poor guide to the force (spin on a
+                // non-Hertzian patch: |T| ≪ |T_lin| at a tangent near the linear one), and
+                // an underestimated damping leaves the rail-head loop explicit.
                 let t_force = fx.hypot(fy);
-                let sat = if lin[2] > 0.0 {
-                    (t_force / lin[2]).min(1.0)
-                } else {
-                    1.0
-                };
+                let sat = creep_damping_saturation(t_force, lin[2], mu * normal);
                 self.creep_links[wi] = CreepLink {
                     active: normal > 0.0 && self.implicit_creep_active(),
                     side: i,
@@ -1345,57 +1413,132 @@ impl CoupledSystem {
         }
         let (c_a, c_p) = self.velocity_coefficients;
         self.correction_loads.clear();
-        for wi in 0..self.creep_links.len() {
+        // the explicit prediction Δ* = c_a a_n − c_p a_{n−1} per contact and direction
+        let n_c = self.creep_links.len();
+        let ws = &mut self.creep_work;
+        ws.acc.clear();
+        for wi in 0..n_c {
             let l = self.creep_links[wi];
-            let side = Side::BOTH[l.side];
-            let a = self.track.project_point(at, wi, side, l.x_m);
+            let a = self.track.project_point(at, wi, Side::BOTH[l.side], l.x_m);
+            ws.acc.push(a);
             if !l.active {
                 // out of contact: no correction, but the rail's acceleration at the contact
                 // is kept as the a_{n−1} of the step that regains it
                 self.creep_prev_acc[wi] = a;
+            }
+        }
+        for side in Side::BOTH {
+            // the active contacts on this rail, solved together: their mutual point
+            // receptances through the rail are of the order of the self terms at the
+            // Nyquist frequency (neglecting them left a locked 5 kHz cycle below 60 km/h)
+            ws.members.clear();
+            ws.members.extend((0..n_c).filter(|&wi| {
+                self.creep_links[wi].active && self.creep_links[wi].side == side.index()
+            }));
+            let n = ws.members.len();
+            if n == 0 {
                 continue;
             }
-            let [a_x, a_y, a_z, a_roll] = a;
-            let a_t = l.cos_g * a_y + l.sin_g * a_z + l.lever_m * a_roll;
-            let im = self.track.point_inverse_mass(wi, side, l.x_m);
-            let m_inv_x = im[0];
-            let m_inv_t = l.cos_g * l.cos_g * im[1]
-                + l.sin_g * l.sin_g * im[2]
-                + l.lever_m * l.lever_m * im[3];
-            // a_{n−1} (corrected, per direction) projected on this step's directions
-            let p = self.creep_prev_acc[wi];
-            let prev_x = p[0];
-            let prev_t = l.cos_g * p[1] + l.sin_g * p[2] + l.lever_m * p[3];
-            let d_x = (c_a * a_x - c_p * prev_x) / (1.0 + c_a * l.c_x * m_inv_x);
-            let d_t = (c_a * a_t - c_p * prev_t) / (1.0 + c_a * l.c_t * m_inv_t);
-            let df_x = -l.c_x * d_x;
-            let df_t = -l.c_t * d_t;
-            let f_rail = [df_x, df_t * l.cos_g, df_t * l.sin_g];
-            let m_rail = l.lever_m * df_t;
-            self.creep_prev_acc[wi] = [
-                a_x + im[0] * f_rail[0],
-                a_y + im[1] * f_rail[1],
-                a_z + im[2] * f_rail[2],
-                a_roll + im[3] * m_rail,
-            ];
-            self.correction_loads.push(RailLoad {
-                wheel: wi,
-                side,
-                x_m: l.x_m,
-                force_n: f_rail,
-                moment_x_nm: m_rail,
-            });
-            let f_wheel = [-f_rail[0], -f_rail[1], -f_rail[2]];
-            self.vehicle.generalized_force_at(
-                wi / 2,
-                WheelsetPoint::wheel(side),
-                l.offset,
-                f_wheel,
-                [0.0; 3],
-                &mut self.f_ext,
-            );
-            let c = &mut self.contacts[wi];
-            (0..3).for_each(|j| c.force_track[j] += f_wheel[j]);
+            // W_ij per direction [x, y, z, roll] between the members
+            ws.w.clear();
+            ws.w.resize(n * n, [0.0; 4]);
+            for p in 0..n {
+                for q in p..n {
+                    let (la, lb) = (
+                        &self.creep_links[ws.members[p]],
+                        &self.creep_links[ws.members[q]],
+                    );
+                    let w = if p == q {
+                        self.track.point_inverse_mass(ws.members[p], side, la.x_m)
+                    } else {
+                        self.track.cross_inverse_mass(
+                            side,
+                            ws.members[p],
+                            la.x_m,
+                            ws.members[q],
+                            lb.x_m,
+                        )
+                    };
+                    // symmetric: Φ(x_q)ᵀM⁻¹Φ(x_p) = Φ(x_p)ᵀM⁻¹Φ(x_q)
+                    ws.w[p * n + q] = w;
+                    ws.w[q * n + p] = w;
+                }
+            }
+            // longitudinal (x) and tangent (t) systems: (I + c_a W C) Δ = Δ*
+            for dir in 0..2 {
+                ws.mat.clear();
+                ws.rhs.clear();
+                for p in 0..n {
+                    let lp = self.creep_links[ws.members[p]];
+                    let a = ws.acc[ws.members[p]];
+                    let pr = self.creep_prev_acc[ws.members[p]];
+                    let d_star = if dir == 0 {
+                        c_a * a[0] - c_p * pr[0]
+                    } else {
+                        c_a * lp.t_of(a) - c_p * lp.t_of(pr)
+                    };
+                    ws.rhs.push(d_star);
+                    for q in 0..n {
+                        let lq = self.creep_links[ws.members[q]];
+                        let w = ws.w[p * n + q];
+                        let (wpq, cq) = if dir == 0 {
+                            (w[0], lq.c_x)
+                        } else {
+                            (
+                                lp.cos_g * lq.cos_g * w[1]
+                                    + lp.sin_g * lq.sin_g * w[2]
+                                    + lp.lever_m * lq.lever_m * w[3],
+                                lq.c_t,
+                            )
+                        };
+                        let id = if p == q { 1.0 } else { 0.0 };
+                        ws.mat.push(id + c_a * wpq * cq);
+                    }
+                }
+                solve_dense_in_place(&mut ws.mat, &mut ws.rhs, n);
+                for p in 0..n {
+                    let lp = self.creep_links[ws.members[p]];
+                    let c = if dir == 0 { lp.c_x } else { lp.c_t };
+                    ws.df[ws.members[p]][dir] = -c * ws.rhs[p];
+                }
+            }
+            // the correction loads, and the corrected accelerations at the contacts (the
+            // a_{n−1} of the next step): a_p + Σ_q W_pq f_q per direction
+            for p in 0..n {
+                let wi = ws.members[p];
+                let mut a = ws.acc[wi];
+                for q in 0..n {
+                    let lq = self.creep_links[ws.members[q]];
+                    let [fx, ft] = ws.df[ws.members[q]];
+                    let w = ws.w[p * n + q];
+                    a[0] += w[0] * fx;
+                    a[1] += w[1] * ft * lq.cos_g;
+                    a[2] += w[2] * ft * lq.sin_g;
+                    a[3] += w[3] * ft * lq.lever_m;
+                }
+                self.creep_prev_acc[wi] = a;
+                let l = self.creep_links[wi];
+                let [df_x, df_t] = ws.df[wi];
+                let f_rail = [df_x, df_t * l.cos_g, df_t * l.sin_g];
+                self.correction_loads.push(RailLoad {
+                    wheel: wi,
+                    side,
+                    x_m: l.x_m,
+                    force_n: f_rail,
+                    moment_x_nm: l.lever_m * df_t,
+                });
+                let f_wheel = [-f_rail[0], -f_rail[1], -f_rail[2]];
+                self.vehicle.generalized_force_at(
+                    wi / 2,
+                    WheelsetPoint::wheel(side),
+                    l.offset,
+                    f_wheel,
+                    [0.0; 3],
+                    &mut self.f_ext,
+                );
+                let c = &mut self.contacts[wi];
+                (0..3).for_each(|j| c.force_track[j] += f_wheel[j]);
+            }
         }
         if !self.correction_loads.is_empty() {
             self.track
@@ -1662,7 +1805,11 @@ impl CoupledSystem {
                 return Err(DynamicsError::Blowup {
                     step: n_settle_steps + steps,
                     time_s: t_settle + steps as f64 * opt.time_step_s,
-                    cause: format!("{what}. Likely cause: the time step is too large for this speed; lower simulation.time_step_s"),
+                    cause: if opt.rail_lateral_velocity_filter_hz > 0.0 {
+                        format!("{what}. Likely cause: the rail-velocity filter (simulation.rail_velocity_filter_hz = {} Hz) replaces the implicit rail-head creep damping and leaves the loop explicit; set it to 0, or lower simulation.time_step_s", opt.rail_lateral_velocity_filter_hz)
+                    } else {
+                        format!("{what}. Likely cause: the time step is too large for this speed; lower simulation.time_step_s")
+                    },
                 });
             }
             warnings.push(format!(
@@ -1828,6 +1975,24 @@ impl NyquistMonitor {
     }
 }
 
+/// Saturation factor of the rail-head creep damping (1 linear, → 0 in full slip): the
+/// larger of the secant `|T|/|T_lin|` and the Johnson–Vermeulen tangent
+/// `(1 − |T|/(μN))^(2/3)` (of `F/μN = 1 − (1 − u/3)³`, `u = k s/(μN)`; Johnson & Vermeulen
+/// 1964), capped at 1.
+fn creep_damping_saturation(t_force_n: f64, t_linear_n: f64, mu_n: f64) -> f64 {
+    let secant = if t_linear_n > 0.0 {
+        t_force_n / t_linear_n
+    } else {
+        1.0
+    };
+    let tangent = if mu_n > 0.0 {
+        (1.0 - (t_force_n / mu_n).min(1.0)).powf(2.0 / 3.0)
+    } else {
+        0.0
+    };
+    secant.max(tangent).min(1.0)
+}
+
 /// Kalker's linear creep coefficients of a patch, `[G a b C11, G a b C22, |T_lin|]`, with
 /// `T_lin = G a b (C11 ξ, C22 η + √(ab) C23 φ)` the linear theory's tangential force for the
 /// creepages `[ξ, η, φ]` (Kalker 1967; the FASTSIM flexibilities are fitted to these).
@@ -1956,6 +2121,16 @@ mod tests {
         }
         fn accelerations(&mut self, _d: &[f64], _v: &[f64], _l: &[RailLoad], _a: &mut [f64]) {}
         fn add_load_accelerations(&mut self, _l: &[RailLoad], _a: &mut [f64]) {}
+        fn cross_inverse_mass(
+            &self,
+            _s: Side,
+            _a: usize,
+            _xa: f64,
+            _b: usize,
+            _xb: f64,
+        ) -> [f64; 4] {
+            [0.0; 4]
+        }
         fn point_inverse_mass(&self, _w: usize, _s: Side, _x: f64) -> [f64; 4] {
             [0.0; 4]
         }
@@ -1999,6 +2174,62 @@ mod tests {
     /// Δt = 1e-4 s puts A/D ≈ 1e-3 into the check: no cycle; the same plus an alternating
     /// 1e-5 (10 % of it): a cycle, amplitude recovered within 5 % (the sine leaks < 5e-7 into
     /// A); a gap (loss of contact) restarts the window; a signal at round-off: never.
+    /// The dense solve of the coupled implicit creep system: a 5 × 5 matrix of the form
+    /// `I + c_a W C` (W a Gram matrix, so positive semi-definite, C ≥ 0 diagonal, with a
+    /// zero entry as for a contact in full slip) and a known solution; the residual and the
+    /// solution's error are round-off (asserted 1e-12 relative to the matrix's size ~30).
+    #[test]
+    fn dense_solve_of_the_coupled_creep_system() {
+        let n = 5;
+        let v: Vec<[f64; 3]> = (0..n)
+            .map(|i| {
+                let x = i as f64;
+                [1.0 + 0.3 * x, (0.7 * x).sin(), 0.2 * x * x - 0.5]
+            })
+            .collect();
+        let c = [3.0, 0.0, 10.0, 1.5, 7.0];
+        let mut mat = vec![0.0; n * n];
+        for i in 0..n {
+            for j in 0..n {
+                let w: f64 = (0..3).map(|k| v[i][k] * v[j][k]).sum();
+                mat[i * n + j] = if i == j { 1.0 } else { 0.0 } + w * c[j];
+            }
+        }
+        let z: Vec<f64> = (0..n).map(|i| 1.0 - 0.4 * i as f64).collect();
+        let mut rhs: Vec<f64> = (0..n)
+            .map(|i| (0..n).map(|j| mat[i * n + j] * z[j]).sum())
+            .collect();
+        let m0 = mat.clone();
+        solve_dense_in_place(&mut mat, &mut rhs, n);
+        for i in 0..n {
+            assert!(
+                (rhs[i] - z[i]).abs() < 1e-12 * 30.0,
+                "{i}: {} vs {}",
+                rhs[i],
+                z[i]
+            );
+            let r: f64 = (0..n).map(|j| m0[i * n + j] * rhs[j]).sum::<f64>()
+                - (0..n).map(|j| m0[i * n + j] * z[j]).sum::<f64>();
+            assert!(r.abs() < 1e-12 * 30.0);
+        }
+    }
+
+    /// The creep damping's saturation factor: 1 in the linear regime (|T| = |T_lin| ≪ μN);
+    /// in full slip (|T| = μN) the secant μN/|T_lin| (the across-direction slope); a patch
+    /// under spin whose force is far below the linear one at low friction use (|T| = 0.24
+    /// |T_lin|, 7 % of μN, as measured on MKP-Yaw + FaStrip) the Johnson–Vermeulen tangent
+    /// (1 − 0.07)^{2/3} = 0.953, not the secant 0.24.
+    #[test]
+    fn creep_damping_saturation_factor() {
+        assert_eq!(creep_damping_saturation(1e3, 1e3, 7e4), 1.0);
+        let s = creep_damping_saturation(7e4, 2e5, 7e4);
+        assert!((s - 0.35).abs() < 1e-12, "{s}");
+        let s = creep_damping_saturation(4.9e3, 4.9e3 / 0.24, 7e4);
+        assert!((s - 0.93f64.powf(2.0 / 3.0)).abs() < 1e-12, "{s}");
+        // no linear force (zero creepage): linear slope
+        assert_eq!(creep_damping_saturation(0.0, 0.0, 7e4), 1.0);
+    }
+
     #[test]
     fn nyquist_monitor_separates_the_wear_band_from_a_limit_cycle() {
         let dt = 1e-4;

@@ -54,26 +54,27 @@
 //! Δt < 2m/c (at 1e-4 s the explicit loop's lateral creepage locks into a Nyquist cycle,
 //! test `implicit_creep`). The force on the rail uses the rail's velocity at the end of the
 //! step: `F = F_n − c (u_{n+1} − u_n)`, with Zhai's velocity update projected on the contact
-//! direction (`SecondOrderSystem::velocity_update_coefficients`), the rail's inverse point
-//! mass ΦᵀM⁻¹Φ (`TrackModel::point_inverse_mass`, closed form) and the correction applied to
-//! the rail (`TrackModel::add_load_accelerations`) and, opposite, to the wheel — rank one per
-//! contact and direction (x, and the contact tangent with lateral bending, vertical bending
-//! through sin γ and torsion through its lever). It vanishes as Δt → 0 and leaves a steady
+//! direction (`SecondOrderSystem::velocity_update_coefficients`), the rail's inverse point and cross
+//! masses Φ(x_i)ᵀM⁻¹Φ(x_j) (`TrackModel::point_inverse_mass`, `cross_inverse_mass`, closed
+//! form) and the correction applied to the rail (`TrackModel::add_load_accelerations`) and,
+//! opposite, to the wheel, along x and along the contact tangent (lateral bending, vertical
+//! bending through sin γ and torsion through its lever). The contacts on one rail are solved
+//! together, `(I + c_a W C) Δ = Δ*` per direction: with the cross terms neglected the four
+//! wheels' cycles locked in phase below 60 km/h. It vanishes as Δt → 0 and leaves a steady
 //! creep force unchanged. It replaces the former 100 Hz low-pass of the rail's velocity in
 //! the creepage (`PassOptions::rail_lateral_velocity_filter_hz`, still available, which
 //! switches the correction off), whose attenuation (gain 0.61 at 130 Hz) moved the
 //! fastest-growing order of the seed's Model-III flat case from 18 to 14. Convergence in Δt:
 //! docs/guide/physics.md "Time step and convergence".
 //!
-//! The correction is linearised (Kalker's coefficient times the secant saturation), and with
-//! the rail head's κΔt = cΔt/m ≈ 10–30 what it leaves of the explicit loop must stay within
-//! a few per cent of c; it does at 1e-4 s from about 65 km/h up (c ∝ 1/V), which is why the
-//! scenario layer scales the step by V/70 km/h below 70 km/h. Every pass checks each wheel's
-//! lateral creepage for a phase-coherent Nyquist component (`PassSummary::warnings` above
-//! 1e-5, an error above 1e-3). An exact nonlinear implicit solve per contact (a scalar root
-//! in the rail's end-of-step velocity, with the solver's force) would remove the limit; a
-//! larger coefficient (over-correction) and the solver's numerical tangent (zero in the
-//! relay oscillation between ±μN) were both tried and are worse.
+//! The correction is linearised: `c` is Kalker's coefficient times the larger of the secant
+//! saturation `|T|/|T_lin|` and the Johnson–Vermeulen tangent `(1 − |T|/μN)^{2/3}` (the
+//! secant alone under-estimates the slope of a non-Hertzian patch under spin). At 1e-4 s the
+//! seed's cases run without a Nyquist cycle at 3–120 km/h on the modal rail; the lumped
+//! track (heavier rail bodies, the wheel's own compliance not in the solve) has weak ones
+//! below 40 km/h, so the scenario layer scales the step by V/40 km/h there. Every pass
+//! checks each wheel's lateral creepage for a phase-coherent Nyquist component
+//! (`PassSummary::warnings` above 1e-5, an error above 1e-3).
 //!
 //! # Seed Figures 7–10 (tests/seed_figures.rs)
 //! On the Fig. 5 polygon at 75 km/h, smooth track, scenario defaults: wheelset (axle-box)

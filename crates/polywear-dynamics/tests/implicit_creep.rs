@@ -31,6 +31,17 @@ fn try_pass(
     traction_nm: f64,
     revolutions: u32,
 ) -> Result<(Vec<f64>, Vec<f64>), polywear_dynamics::DynamicsError> {
+    try_pass_at(70.0, dt, implicit, traction_nm, revolutions)
+}
+
+/// [`try_pass`] at `speed_kmh`.
+fn try_pass_at(
+    speed_kmh: f64,
+    dt: f64,
+    implicit: bool,
+    traction_nm: f64,
+    revolutions: u32,
+) -> Result<(Vec<f64>, Vec<f64>), polywear_dynamics::DynamicsError> {
     let tp = TrackParams {
         irregularity_class: 0,
         cutoff_frequency_hz: 2000.0,
@@ -42,7 +53,7 @@ fn try_pass(
     };
     let vehicle = VehicleModel::rigid(&loco, &WheelsetParams::default()).unwrap();
     let opts = PassOptions {
-        speed_kmh: 70.0,
+        speed_kmh,
         time_step_s: dt,
         revolutions,
         settle_time_s: 0.2,
@@ -120,4 +131,22 @@ fn steady_traction_creepage_is_not_changed_by_the_correction() {
         "the torque should produce a creepage: {ma:e}"
     );
     assert!((ma - mb).abs() < 0.01 * mb.abs(), "{ma:e} vs {mb:e}");
+}
+
+/// The contacts on one rail solved together. With the rank-one correction (each contact
+/// alone, the rails' cross receptances between the wheels neglected) this pass at 40 km/h
+/// and 1e-4 s locked all four wheels on a rail into an in-phase Nyquist cycle (amplitude
+/// 2.5e-3 in the lateral creepage; each contact's corrected rail acceleration came out twice
+/// its own prediction, the rest from its neighbours' corrections) and stopped with the
+/// cycle's error. Coupled: measured below 1e-10 (round-off on the smooth track); asserted
+/// below 5e-8 as above, and the pass must succeed at 20 km/h too (c ∝ 1/V twice as large).
+#[test]
+fn the_contacts_of_a_rail_solved_together_are_stable_at_low_speed() {
+    for v in [40.0, 20.0] {
+        let (eta, _) =
+            try_pass_at(v, 1e-4, true, 0.0, 1).unwrap_or_else(|e| panic!("{v} km/h: {e}"));
+        let n = nyquist_amplitude(&eta, 2000);
+        println!("{v} km/h, 1e-4 s: Nyquist amplitude of the lateral creepage {n:.2e}");
+        assert!(n < 5e-8, "{v} km/h: Nyquist cycle {n:e}");
+    }
 }

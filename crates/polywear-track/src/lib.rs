@@ -259,6 +259,21 @@ pub trait TrackModel: Send {
     /// is its own mode family or rail DOF). Zero for a direction the model does not have.
     fn point_inverse_mass(&self, wheel: usize, side: Side, x_m: f64) -> [f64; 4];
 
+    /// The rail's inverse cross mass between two points on the same `side`: the
+    /// acceleration at `(wheel_b, x_b_m)` per unit load at `(wheel_a, x_a_m)`,
+    /// `Φ(x_b)ᵀM⁻¹Φ(x_a)`, per direction as [`TrackModel::point_inverse_mass`] (which it
+    /// equals for the same point). Symmetric in the two points; zero between separate rail
+    /// bodies (the lumped track's). Used to solve the implicit rail-head creep damping of
+    /// all the contacts on a rail together.
+    fn cross_inverse_mass(
+        &self,
+        side: Side,
+        wheel_a: usize,
+        x_a_m: f64,
+        wheel_b: usize,
+        x_b_m: f64,
+    ) -> [f64; 4];
+
     /// Highest natural frequency of the model, Hz (sets the stable time step).
     fn highest_frequency_hz(&self) -> f64;
 

@@ -358,6 +358,22 @@ impl TrackModel for LumpedTrack {
         }
     }
 
+    fn cross_inverse_mass(
+        &self,
+        side: Side,
+        wheel_a: usize,
+        x_a_m: f64,
+        wheel_b: usize,
+        _x_b_m: f64,
+    ) -> [f64; 4] {
+        // one rail body per wheel: no coupling through the mass between wheels
+        if wheel_a == wheel_b {
+            self.point_inverse_mass(wheel_a, side, x_a_m)
+        } else {
+            [0.0; 4]
+        }
+    }
+
     fn highest_frequency_hz(&self) -> f64 {
         self.highest_hz
     }

@@ -253,6 +253,36 @@ fn rod_modes(stiff: f64, mu: f64, length: f64, omega_c: f64) -> Vec<f64> {
 }
 
 impl ModalTrack {
+    /// `ΦᵀM⁻¹Φ` between the rail points `x_a_m` and `x_b_m` per mode family: with
+    /// mass-normalised sine modes `norm · sin(kπx/L)`, `k = 1..n`,
+    /// `norm² Σ sin(kθ_a) sin(kθ_b) = norm² [D_n(θ_a − θ_b) − D_n(θ_a + θ_b)] / 2` with the
+    /// Dirichlet sum `D_n(α) = Σ_{k=1}^{n} cos kα = [sin((n + ½)α) − sin(α/2)] / (2 sin(α/2))`
+    /// (`n` at α = 0), in closed form.
+    fn sine_kernel(&self, x_a_m: f64, x_b_m: f64) -> [f64; 4] {
+        let ta = PI * x_a_m.clamp(0.0, self.length_m) / self.length_m;
+        let tb = PI * x_b_m.clamp(0.0, self.length_m) / self.length_m;
+        // the two Dirichlet sums share sin(α/2) across the families
+        let dm = DirichletArg::new(ta - tb);
+        let dp = DirichletArg::new(ta + tb);
+        let fam = |f: &ModeFamily| {
+            let n = f.len();
+            if n == 0 {
+                return 0.0;
+            }
+            f.norm * f.norm * 0.5 * (dm.cos_sum(n) - dp.cos_sum(n))
+        };
+        if self.params.vertical_only {
+            [0.0, 0.0, fam(&self.vertical), 0.0]
+        } else {
+            [
+                fam(&self.longitudinal),
+                fam(&self.lateral),
+                fam(&self.vertical),
+                fam(&self.torsion),
+            ]
+        }
+    }
+
     /// Build the track for a beam of `length_m` (rounded to a whole number of sleeper
     /// spacings, at least 4; use [`TrackParams::track_length_m`] to choose it).
     pub fn new(params: &TrackParams, length_m: f64) -> Result<Self, TrackError> {
@@ -1235,31 +1265,18 @@ impl TrackModel for ModalTrack {
     }
 
     fn point_inverse_mass(&self, _wheel: usize, _side: Side, x_m: f64) -> [f64; 4] {
-        // mass-normalised sine modes: ΦᵀM⁻¹Φ = norm² Σ_{k=1}^{n} sin²(kθ), in closed form
-        // Σ sin²(kθ) = n/2 − sin(nθ) cos((n+1)θ) / (2 sin θ)
-        let theta = PI * x_m.clamp(0.0, self.length_m) / self.length_m;
-        let sum_sin2 = |n: usize| -> f64 {
-            if n == 0 {
-                return 0.0;
-            }
-            let st = theta.sin();
-            if st.abs() < 1e-9 {
-                return 0.0;
-            }
-            let nf = n as f64;
-            0.5 * nf - (nf * theta).sin() * ((nf + 1.0) * theta).cos() / (2.0 * st)
-        };
-        let fam = |f: &ModeFamily| f.norm * f.norm * sum_sin2(f.len());
-        if self.params.vertical_only {
-            [0.0, 0.0, fam(&self.vertical), 0.0]
-        } else {
-            [
-                fam(&self.longitudinal),
-                fam(&self.lateral),
-                fam(&self.vertical),
-                fam(&self.torsion),
-            ]
-        }
+        self.sine_kernel(x_m, x_m)
+    }
+
+    fn cross_inverse_mass(
+        &self,
+        _side: Side,
+        _wheel_a: usize,
+        x_a_m: f64,
+        _wheel_b: usize,
+        x_b_m: f64,
+    ) -> [f64; 4] {
+        self.sine_kernel(x_a_m, x_b_m)
     }
 
     fn highest_frequency_hz(&self) -> f64 {
@@ -1300,6 +1317,37 @@ impl TrackModel for ModalTrack {
             rail_chain_hz: chain[2],
             highest_hz: self.highest_hz,
         }
+    }
+}
+
+/// The Dirichlet sum `Σ_{k=1}^{n} cos(kα) = [sin((n + ½)α) − sin(α/2)] / (2 sin(α/2))` for one
+/// α and several n (`n` itself where `sin(α/2)` vanishes, α a multiple of 2π).
+struct DirichletArg {
+    alpha: f64,
+    half_sin: f64,
+    /// α − 2πm, the distance to the nearest multiple of 2π (used where sin(α/2) ≈ 0).
+    residual: f64,
+}
+
+impl DirichletArg {
+    fn new(alpha: f64) -> Self {
+        let m = (alpha / (2.0 * PI)).round();
+        DirichletArg {
+            alpha,
+            half_sin: (0.5 * alpha).sin(),
+            residual: alpha - 2.0 * PI * m,
+        }
+    }
+
+    fn cos_sum(&self, n: usize) -> f64 {
+        let nf = n as f64;
+        if self.half_sin.abs() < 1e-9 {
+            // every cos(kα) = 1 − (kr)²/2 + …: Σ = n − r² n(n+1)(2n+1)/12 (the next term
+            // is below 1e-12 relative here)
+            let r = self.residual;
+            return nf - r * r * nf * (nf + 1.0) * (2.0 * nf + 1.0) / 12.0;
+        }
+        ((nf + 0.5) * self.alpha).sin() / (2.0 * self.half_sin) - 0.5
     }
 }
 

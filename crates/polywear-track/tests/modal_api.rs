@@ -363,3 +363,65 @@ fn point_inverse_mass_is_the_projected_unit_load() {
     assert!((rp.roll_rate_rad_s - 5.0 * im[3]).abs() <= 1e-15 * rp.roll_rate_rad_s.abs());
     assert_eq!(im[0], 0.0);
 }
+
+/// `cross_inverse_mass` (closed form of Σ sin kθ_a sin kθ_b by the Dirichlet sum) against
+/// the acceleration at point b of a unit load at point a, projected with `project_point`:
+/// both are sums of ~10³ terms of either sign; the tolerance 1e-11 of the self term is
+/// rounding of that size (the cross term itself can be ~1 % of the self term). Checked for
+/// wheelbase-like separations (2.8 m, 9 m), neighbouring points (1 mm: close to the point
+/// term), symmetry, and the same point (equal to `point_inverse_mass`). The lumped
+/// track: the same body gives its point term, another wheel's body zero.
+#[test]
+fn cross_inverse_mass_is_the_projected_unit_load_elsewhere() {
+    let p = TrackParams::default();
+    let len = p.track_length_m(12.0, 20.0).unwrap();
+    let mut t = ModalTrack::new(&p, len).unwrap();
+    let n = t.n_dof();
+    let side = Side::Left;
+    let xa = 0.4 * len;
+    for xb in [xa + 2.8, xa - 9.0, xa + 0.001, xa, 1.0] {
+        let w = t.cross_inverse_mass(side, 0, xa, 2, xb);
+        let w_sym = t.cross_inverse_mass(side, 2, xb, 0, xa);
+        let self_a = t.point_inverse_mass(0, side, xa);
+        for dir in 0..4 {
+            let mut f = [0.0; 3];
+            let mut mx = 0.0;
+            if dir < 3 {
+                f[dir] = 1.0;
+            } else {
+                mx = 1.0;
+            }
+            let load = RailLoad {
+                wheel: 0,
+                side,
+                x_m: xa,
+                force_n: f,
+                moment_x_nm: mx,
+            };
+            let mut acc = vec![0.0; n];
+            t.add_load_accelerations(&[load], &mut acc);
+            let proj = t.project_point(&acc, 2, side, xb)[dir];
+            assert!(
+                (proj - w[dir]).abs() <= 1e-11 * self_a[dir],
+                "xb {xb} dir {dir}: {proj} vs {}",
+                w[dir]
+            );
+            assert!((w[dir] - w_sym[dir]).abs() <= 1e-12 * self_a[dir]);
+            if xb == xa {
+                assert!((w[dir] - self_a[dir]).abs() <= 1e-12 * self_a[dir]);
+            }
+            if (xb - xa).abs() < 0.01 {
+                // 1 − Σ cos(kΔx)/n ≈ (k_max Δx)²/6 < 3e-4 for the ≤ 600 modes per family
+                // on this ~50 m beam
+                let rel = (w[dir] - self_a[dir]).abs() / self_a[dir];
+                assert!(rel <= 1e-3, "dir {dir}: {rel}");
+            }
+        }
+    }
+    let l = polywear_track::lumped::LumpedTrack::new(&p, &[Side::Left, Side::Right]).unwrap();
+    assert_eq!(
+        l.cross_inverse_mass(Side::Right, 1, 5.0, 1, 5.0),
+        l.point_inverse_mass(1, Side::Right, 5.0)
+    );
+    assert_eq!(l.cross_inverse_mass(Side::Right, 1, 5.0, 3, 7.8), [0.0; 4]);
+}

@@ -197,10 +197,10 @@ pub fn pass_options(sc: &Scenario, channels: Vec<String>) -> PassOptions {
 /// The time step of a pass at the scenario's speed: `simulation.time_step_s`, scaled by
 /// `V / simulation.step_scaling_speed_kmh` below that speed. The creep force damps the
 /// rail head with c ∝ 1/V, and the implicit correction is linearised (Kalker's coefficient
-/// with the secant saturation), so what it leaves of the explicit loop grows as Δt/V:
-/// measured on the seed's flat case (Model-III, Δt = 1e-4 s), a limit cycle at the Nyquist
-/// frequency from about 60 km/h down (weak at 60, developed at 40), none at 65 km/h and
-/// above. Keeping Δt/V at or below its 70 km/h value removes it (40 km/h at 5e-5 s: none).
+/// with a saturation factor), so what it leaves of the explicit loop grows as Δt/V:
+/// measured at Δt = 1e-4 s with the contacts of a rail solved together, no limit cycle at
+/// the Nyquist frequency at 3–120 km/h on the modal rail, weak ones (1e-5–1e-4) below
+/// 40 km/h on the lumped track; keeping Δt/V at its 40 km/h value removes those.
 pub fn pass_time_step_s(sc: &Scenario) -> f64 {
     let dt = sc.simulation.time_step_s;
     let v_ref = sc.simulation.step_scaling_speed_kmh;

@@ -370,12 +370,13 @@ pub struct SimulationSection {
     /// contribution above ~100 Hz (gain 0.61 at 130 Hz) and moved the fastest-growing order
     /// of the seed's Model-III flat case from 18 to 14.
     pub rail_velocity_filter_hz: f64,
-    /// Below this speed the pass's time step is `time_step_s × V / this`, km/h (default 70;
+    /// Below this speed the pass's time step is `time_step_s × V / this`, km/h (default 40;
     /// 0 = never scale), 0–400. The creep force's damping of the rail head grows as 1/V and
     /// what the (linearised) implicit correction leaves of its explicit loop as Δt/V: at
-    /// Δt = 1e-4 s the seed's Model-III flat case has a limit cycle at the Nyquist frequency
-    /// from about 60 km/h down, none at 65 km/h and above (physics.md "Time step and
-    /// convergence"); a pass that still shows one stops with an error.
+    /// Δt = 1e-4 s the seed's cases run without a limit cycle at the Nyquist frequency at
+    /// 3–120 km/h on the modal rail, and at 40 km/h and above on the lumped track (Model-I),
+    /// which has weak ones below (physics.md "Low speeds"); a pass that still shows one stops
+    /// with an error.
     pub step_scaling_speed_kmh: f64,
 }
 
@@ -387,7 +388,7 @@ impl Default for SimulationSection {
             randomise_wheel_phase: true,
             vary_track_per_iteration: true,
             rail_velocity_filter_hz: 0.0,
-            step_scaling_speed_kmh: 70.0,
+            step_scaling_speed_kmh: 40.0,
         }
     }
 }
