@@ -290,7 +290,9 @@ fn new_user_mistakes_get_exit_2_and_a_way_to_fix_them() {
             },
             "--set",
             "track.cutoff_frequency_hz=3000",
+            "--out",
         ])
+        .arg(d.path().join(format!("dt-{cmd}")))
         .assert()
         .code(2)
         .stderr(

@@ -652,9 +652,77 @@ fn hertz_ratio(a_c: f64, b_c: f64) -> (f64, f64, f64) {
     if la == a_c && lb == b_c {
         return r;
     }
-    let r = hertz_ratio_solve(a_c, b_c);
+    let r = hertz_ratio_newton(a_c, b_c).unwrap_or_else(|| hertz_ratio_solve(a_c, b_c));
     LAST.with(|c| c.set((a_c, b_c, r)));
     r
+}
+
+/// Table of `u = ln k` of the ellipse-ratio equation against `w = ln(A_l/A_s)` on
+/// `[0, HERTZ_TABLE_W_MAX]`, step [`HERTZ_TABLE_STEP`] (built once, by the bracketed solve).
+const HERTZ_TABLE_STEP: f64 = 0.01;
+const HERTZ_TABLE_W_MAX: f64 = 14.0;
+/// Below this curvature ratio K − E and the equation lose digits to cancellation (e² → 0)
+/// and Newton's 1e-14 criterion is out of reach: the bracketed solve is used.
+const HERTZ_NEWTON_MIN_RATIO: f64 = 1.01;
+
+fn hertz_ratio_table() -> &'static [f64] {
+    static TABLE: std::sync::OnceLock<Vec<f64>> = std::sync::OnceLock::new();
+    TABLE.get_or_init(|| {
+        let n = (HERTZ_TABLE_W_MAX / HERTZ_TABLE_STEP).round() as usize + 1;
+        (0..n)
+            .map(|i| {
+                let ratio = (i as f64 * HERTZ_TABLE_STEP).exp();
+                hertz_ratio_solve(1.0, ratio).0.ln()
+            })
+            .collect()
+    })
+}
+
+/// [`hertz_ratio_solve`] by Newton's method in `u = ln k` from the tabulated root
+/// (interpolated to ~1e-5): two or three evaluations of K, E instead of the bracketed
+/// solve's ~12. The derivatives of K and E with respect to the complementary modulus k,
+/// `dK/dk = (k K − E/k)/e²` and `dE/dk = k (K − E)/e²` (`e² = 1 − k²`; Byrd & Friedman
+/// 710.00). `None` outside the table or if Newton does not settle to 1e-14 in `u` within
+/// six steps (the caller then uses the bracketed solve).
+fn hertz_ratio_newton(a_c: f64, b_c: f64) -> Option<(f64, f64, f64)> {
+    let (a_s, a_l) = (a_c.min(b_c), a_c.max(b_c));
+    let ratio = a_l / a_s;
+    if ratio.is_nan() || ratio < HERTZ_NEWTON_MIN_RATIO {
+        return None;
+    }
+    let w = ratio.ln();
+    let table = hertz_ratio_table();
+    let t = w / HERTZ_TABLE_STEP;
+    let i = t as usize;
+    if i + 1 >= table.len() {
+        return None;
+    }
+    let f = t - i as f64;
+    let mut u = table[i] * (1.0 - f) + table[i + 1] * f;
+    for _ in 0..6 {
+        let k = u.exp();
+        let (kk, ee) = elliptic_ke_kc(k);
+        let e2 = 1.0 - k * k;
+        let num = ee / (k * k) - kk;
+        let den = kk - ee;
+        let g = num / den - ratio;
+        let dk = (k * kk - ee / k) / e2;
+        let de = k * (kk - ee) / e2;
+        let dnum = de / (k * k) - 2.0 * ee / (k * k * k) - dk;
+        let dden = dk - de;
+        let dg_du = k * (dnum * den - num * dden) / (den * den);
+        if !(dg_du.is_finite() && dg_du != 0.0) {
+            return None;
+        }
+        let step = g / dg_du;
+        u -= step;
+        if step.abs() <= 1e-14 * (1.0 + u.abs()) {
+            let k = u.exp();
+            let (kk, ee) = elliptic_ke_kc(k);
+            return Some((k, kk, ee));
+        }
+    }
+    None
 }
 
 /// [`hertz_ratio`] without the cache.
@@ -831,6 +899,32 @@ mod tests {
     /// The Illinois root of the ellipse-ratio equation against an 80-step bisection (the
     /// former solver, exact to the last bit of u = ln k) over curvature ratios 1.001–1e4:
     /// k within 1e-13 relative, and the equation's residual within 1e-11 of the ratio.
+    /// The Newton path from the table against the bracketed solve, over curvature ratios
+    /// 1.01–1e6 (log-spaced, 400 points; below 1.01 the bracketed solve is used): k and E
+    /// within 1e-13 relative, K within 1e-11 (both roots are converged to ~1e-15 in ln k;
+    /// K's sensitivity to k grows like 1/e² near k = 1).
+    #[test]
+    fn hertz_ratio_newton_matches_the_bracketed_solve() {
+        for i in 0..400 {
+            let ratio = (1.01f64.ln() + i as f64 / 399.0 * (1e6f64.ln() - 1.01f64.ln())).exp();
+            let (k0, kk0, ee0) = hertz_ratio_solve(1.0, ratio);
+            let (k1, kk1, ee1) = hertz_ratio_newton(1.0, ratio)
+                .unwrap_or_else(|| panic!("Newton settles at {ratio}"));
+            for (a, b, what) in [(k0, k1, "k"), (kk0, kk1, "K"), (ee0, ee1, "E")] {
+                assert!(
+                    (a - b).abs()
+                        <= 1e-13 * a.abs().max(1e-300) * if what == "K" { 1e2 } else { 1.0 },
+                    "ratio {ratio}: {what} {a} vs {b}"
+                );
+            }
+            // the curvature order does not matter
+            assert_eq!(hertz_ratio_newton(ratio, 1.0).map(|r| r.0), Some(k1));
+        }
+        assert!(hertz_ratio_newton(1.0, 1.0).is_none());
+        assert!(hertz_ratio_newton(1.0, 1.005).is_none());
+        assert!(hertz_ratio_newton(1.0, 1e7).is_none());
+    }
+
     #[test]
     fn hertz_ratio_root_matches_bisection() {
         for &ratio in &[1.001, 1.05, 1.5, 2.0, 3.7, 10.0, 42.0, 300.0, 1e4] {

@@ -760,13 +760,18 @@ mod tests {
 
     /// The round-wheel reference pass on its own thread gives exactly (bit for bit) the wear
     /// of running it on the main system after the main pass: both are deterministic functions
-    /// of the surfaces on identically built systems. Model-I, class 5 track, a 1-revolution
-    /// pass after 3 m of settling (small but with irregularity and flange contacts).
+    /// of the surfaces on identically built systems. Model-I, class 5 track, a 2-revolution
+    /// pass after 3 m of settling (small but with irregularity and flange contacts). Two
+    /// revolutions, not one: on round wheels the wear of a tangent-track pass comes from
+    /// sparse slip events (the refined FASTSIM grid has no slip zone at small creepage), and
+    /// a variant of the implicit creep solve left the one-revolution track with none on
+    /// wheel 1l (the assertion that some wear was compared would then fail for a reason
+    /// that is not the threading's).
     #[test]
     fn threaded_reference_pass_is_bit_identical_to_sequential() {
         let o: Vec<String> = [
             "model.flexibility=\"I\"",
-            "evolution.pass_revolutions=1",
+            "evolution.pass_revolutions=2",
             "evolution.settling_distance_m=3.0",
         ]
         .iter()

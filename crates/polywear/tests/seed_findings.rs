@@ -91,9 +91,11 @@ fn growth_ratio(preset: &str, speed_kmh: f64) -> Vec<f64> {
 /// spectrum of orders 12–40 rather than on its maximum: the growth rates at 60 km/h are
 /// compared with those at 75 km/h (a) at the same passing frequency (order n·60/75,
 /// interpolated) and (b) at the same order (a fixed-wavelength mechanism). Measured
-/// (Model-I, smooth track, 6 revolutions; default step 1e-4 s, scaled to 8.6e-5 s at
-/// 60 km/h): correlation (a) 0.86, (b) 0.60; at 2.5e-5 s 0.84 and 0.59. Asserted: (a) > 0.7 and (a) − (b) > 0.15 (measured gap
-/// 0.27). The maximum alone is not asserted: at 60 km/h two families grow at nearly the
+/// (Model-I, smooth track, 6 revolutions; default step 1e-4 s at both speeds, the contacts
+/// of a rail solved together): correlation (a) 0.87, (b) 0.60; at 2.5e-5 s 0.86 and 0.64.
+/// (With each wheel's own compliance added to the implicit solve, tried and not kept, 1e-4 s
+/// gave 0.92 and 0.79: that variant's error at the default step, physics.md "Low speeds".)
+/// Asserted: (a) > 0.7 and (a) − (b) > 0.15 (measured gap 0.27; 0.22 at 2.5e-5 s). The maximum alone is not asserted: at 60 km/h two families grow at nearly the
 /// same rate, order 16 (67.9 Hz, the 67.3 Hz first torsion mode) at 2.96e-2 and orders
 /// 22–23 (~90–95 Hz) at 2.88e-2, and which of the two is the larger depends on the time
 /// step (order 22 at 2.5e-5 s); at 75 km/h orders 17–19 (90–101 Hz) lead.
