@@ -315,4 +315,32 @@ mod tests {
         assert_eq!(value_text(&c[3].values[0].1), "2");
         assert_eq!(c[5].id(), "case-005");
     }
+
+    /// CONTRACT.md's sweep example: the cases follow the file's key order (speed, then
+    /// flexibility varying fastest), not the keys' alphabetical order (toml's default
+    /// `BTreeMap` table would put `model.flexibility` first and make the speed vary fastest,
+    /// so case 1 was 65 km/h Model-I instead of 60 km/h Model-II).
+    #[test]
+    fn cases_follow_the_file_order_of_the_vary_keys() {
+        let text = "base = \"paper-flat-model-iii\"\n[set]\n\"evolution.iterations\" = 10\n\
+                    [vary]\n\"operation.speed_kmh\" = [60.0, 65.0, 70.0, 75.0]\n\
+                    \"model.flexibility\" = [\"I\", \"II\", \"III\"]\n";
+        let file: SweepFile = polywear::load::from_text("sweep.toml", text).unwrap();
+        let mut flat = Vec::new();
+        flatten("", &file.vary, &mut flat);
+        let vary: Vec<(String, Vec<toml::Value>)> = flat
+            .into_iter()
+            .map(|(k, v)| match v {
+                toml::Value::Array(a) => (k, a),
+                _ => panic!("not a list"),
+            })
+            .collect();
+        assert_eq!(vary[0].0, "operation.speed_kmh");
+        let c = cases(&vary);
+        assert_eq!(c.len(), 12);
+        assert_eq!(value_text(&c[1].values[0].1), "60.0");
+        assert_eq!(value_text(&c[1].values[1].1), "II");
+        assert_eq!(value_text(&c[3].values[0].1), "65.0");
+        assert_eq!(value_text(&c[3].values[1].1), "I");
+    }
 }
