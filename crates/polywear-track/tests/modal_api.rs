@@ -300,22 +300,7 @@ fn point_inverse_mass_is_the_projected_unit_load() {
         let im = t.point_inverse_mass(0, side, x);
         assert!(im.iter().all(|&m| m > 0.0), "{im:?}");
         for dir in 0..4 {
-            let mut f = [0.0; 3];
-            let mut mx = 0.0;
-            if dir < 3 {
-                f[dir] = 1.0;
-            } else {
-                mx = 1.0;
-            }
-            let load = RailLoad {
-                wheel: 0,
-                side,
-                x_m: x,
-                force_n: f,
-                moment_x_nm: mx,
-            };
-            let mut acc = vec![0.0; n];
-            t.add_load_accelerations(&[load], &mut acc);
+            let acc = unit_load_accelerations(&mut t, side, x, dir);
             let rp = t.rail_point(&zero, &acc, 0, side, x);
             let proj = [rp.vx_m_s, rp.vy_m_s, rp.vz_m_s, rp.roll_rate_rad_s];
             // the dedicated projection (one dot product per family) is the same sum
@@ -376,7 +361,6 @@ fn cross_inverse_mass_is_the_projected_unit_load_elsewhere() {
     let p = TrackParams::default();
     let len = p.track_length_m(12.0, 20.0).unwrap();
     let mut t = ModalTrack::new(&p, len).unwrap();
-    let n = t.n_dof();
     let side = Side::Left;
     let xa = 0.4 * len;
     for xb in [xa + 2.8, xa - 9.0, xa + 0.001, xa, 1.0] {
@@ -384,22 +368,7 @@ fn cross_inverse_mass_is_the_projected_unit_load_elsewhere() {
         let w_sym = t.cross_inverse_mass(side, 2, xb, 0, xa);
         let self_a = t.point_inverse_mass(0, side, xa);
         for dir in 0..4 {
-            let mut f = [0.0; 3];
-            let mut mx = 0.0;
-            if dir < 3 {
-                f[dir] = 1.0;
-            } else {
-                mx = 1.0;
-            }
-            let load = RailLoad {
-                wheel: 0,
-                side,
-                x_m: xa,
-                force_n: f,
-                moment_x_nm: mx,
-            };
-            let mut acc = vec![0.0; n];
-            t.add_load_accelerations(&[load], &mut acc);
+            let acc = unit_load_accelerations(&mut t, side, xa, dir);
             let proj = t.project_point(&acc, 2, side, xb)[dir];
             assert!(
                 (proj - w[dir]).abs() <= 1e-11 * self_a[dir],
@@ -424,4 +393,26 @@ fn cross_inverse_mass_is_the_projected_unit_load_elsewhere() {
         l.point_inverse_mass(1, Side::Right, 5.0)
     );
     assert_eq!(l.cross_inverse_mass(Side::Right, 1, 5.0, 3, 7.8), [0.0; 4]);
+}
+
+/// The track's accelerations under a unit load at `x_m` on `side` (wheel 0) in direction
+/// `dir` (0–2 force x, y, z; 3 the moment about x), from rest.
+fn unit_load_accelerations(t: &mut ModalTrack, side: Side, x_m: f64, dir: usize) -> Vec<f64> {
+    let mut f = [0.0; 3];
+    let mut mx = 0.0;
+    if dir < 3 {
+        f[dir] = 1.0;
+    } else {
+        mx = 1.0;
+    }
+    let load = RailLoad {
+        wheel: 0,
+        side,
+        x_m,
+        force_n: f,
+        moment_x_nm: mx,
+    };
+    let mut acc = vec![0.0; t.n_dof()];
+    t.add_load_accelerations(&[load], &mut acc);
+    acc
 }
