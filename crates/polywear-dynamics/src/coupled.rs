@@ -1397,16 +1397,15 @@ impl CoupledSystem {
     /// velocity at the END of the step, `F = F_n − c (u_{n+1} − u_n)` (backward Euler in
     /// that one term): with `u_{n+1} − u_n = c_a a_n − c_p a_{n−1}` (Zhai's velocity update
     /// projected on the contact direction, a_n including the correction) and the rail's
-    /// inverse point mass `m⁻¹ = ΦᵀM⁻¹Φ`, the increment is
-    /// `Δ = Δ* / (1 + c_a c m⁻¹)` with Δ* the explicit prediction, and the correction
-    /// `−c Δ` is applied to the rail (and its reaction to the wheel) along the contact
-    /// tangent and along x. Rank one per contact and direction: the contacts' mutual point
-    /// receptances are neglected (the modal kernel decays only like 1/(k_max d): at the
-    /// 2.8 m wheelbase a few per cent to ~15 % of the self term depending on the family,
-    /// enough for a stabiliser; the two wheels of a wheelset are on different rails). As
-    /// Δt → 0 the correction vanishes (consistent for any c); a steady creep force is not
-    /// changed (Δ* = 0). `c` is Kalker's linear coefficient scaled by the secant
-    /// saturation of the contact's force.
+    /// inverse cross masses `W_ij = Φ(x_i)ᵀM⁻¹Φ(x_j)` between the contacts on one rail, the
+    /// increments solve `(I + c_a W C) Δ = Δ*` (Δ* the explicit prediction; per direction,
+    /// the contact tangent and x), and the correction `−c Δ` is applied to the rail and,
+    /// opposite, to the wheel. The contacts of a rail are solved together because their
+    /// cycles lock in phase through the cross receptances (neglected, each contact's
+    /// corrected acceleration came out twice its own prediction at 40 km/h); the wheel's
+    /// own compliance is left explicit (physics.md "Low speeds"). As Δt → 0 the correction
+    /// vanishes (consistent for any c); a steady creep force is not changed (Δ* = 0). `c` is
+    /// Kalker's linear coefficient times [`creep_damping_saturation`].
     fn implicit_creep_correction(&mut self, at: &mut [f64]) {
         if !self.implicit_creep_active() {
             return;
