@@ -1039,32 +1039,27 @@ impl CoupledSystem {
         self.rail_point_mass_kg
     }
 
-    /// The rail's vertical point mass at a contact, kg: `1/(z̈ per newton)` of the track
-    /// model at the front wheelset's start position and at four more points over 0.6 m
-    /// (a sleeper bay), the smallest (for a modal rail it falls as modes are added: the
-    /// modes above the contact resonance make the rail locally lighter). 30 kg when the
-    /// track has no degrees of freedom (a rigid track has no contact resonance to bound).
-    fn measure_rail_point_mass_kg(&mut self) -> f64 {
-        let nt = self.track.n_dof();
-        if nt == 0 || self.vehicle.wheelsets.is_empty() {
+    /// The rail's vertical point mass at a contact, kg: `1/ΦᵀM⁻¹Φ` (the track's
+    /// [`TrackModel::point_inverse_mass`], closed form) at the front wheelset's start
+    /// position and at four more points over 0.6 m (a sleeper bay), the smallest (for a
+    /// modal rail it falls as modes are added: the modes above the contact resonance make
+    /// the rail locally lighter). 30 kg when the track has no vertical degree of freedom there
+    /// (a rigid track has no contact resonance to bound).
+    fn measure_rail_point_mass_kg(&self) -> f64 {
+        let Some(front) = self.vehicle.wheelsets.first() else {
             return 30.0;
-        }
-        let zero = vec![0.0; nt];
-        let (mut a0, mut a1) = (vec![0.0; nt], vec![0.0; nt]);
-        let mut m_min = f64::INFINITY;
-        for k in 0..5 {
-            let x = self.options.start_x_m + self.vehicle.wheelsets[0].x_m + 0.15 * k as f64;
-            let load = RailLoad::vertical(0, Side::Left, x, -1.0);
-            self.track.accelerations(&zero, &zero, &[], &mut a0);
-            self.track.accelerations(&zero, &zero, &[load], &mut a1);
-            for (d, z) in a1.iter_mut().zip(&a0) {
-                *d -= z;
-            }
-            let zdd = self.track.rail_point(&a1, &zero, 0, Side::Left, x).z_m;
-            if zdd.abs() > 0.0 && zdd.is_finite() {
-                m_min = m_min.min(1.0 / zdd.abs());
-            }
-        }
+        };
+        let m_min = (0..5)
+            .map(|k| {
+                let x = self.options.start_x_m + front.x_m + 0.15 * k as f64;
+                let w = self.track.point_inverse_mass(0, Side::Left, x)[2];
+                if w > 0.0 && w.is_finite() {
+                    1.0 / w
+                } else {
+                    f64::INFINITY
+                }
+            })
+            .fold(f64::INFINITY, f64::min);
         if m_min.is_finite() {
             m_min
         } else {
@@ -1447,17 +1442,13 @@ impl CoupledSystem {
                         &self.creep_links[ws.members[p]],
                         &self.creep_links[ws.members[q]],
                     );
-                    let w = if p == q {
-                        self.track.point_inverse_mass(ws.members[p], side, la.x_m)
-                    } else {
-                        self.track.cross_inverse_mass(
-                            side,
-                            ws.members[p],
-                            la.x_m,
-                            ws.members[q],
-                            lb.x_m,
-                        )
-                    };
+                    let w = self.track.cross_inverse_mass(
+                        side,
+                        ws.members[p],
+                        la.x_m,
+                        ws.members[q],
+                        lb.x_m,
+                    );
                     // symmetric: Φ(x_q)ᵀM⁻¹Φ(x_p) = Φ(x_p)ᵀM⁻¹Φ(x_q)
                     ws.w[p * n + q] = w;
                     ws.w[q * n + p] = w;
@@ -2128,9 +2119,6 @@ mod tests {
             _b: usize,
             _xb: f64,
         ) -> [f64; 4] {
-            [0.0; 4]
-        }
-        fn point_inverse_mass(&self, _w: usize, _s: Side, _x: f64) -> [f64; 4] {
             [0.0; 4]
         }
         fn highest_frequency_hz(&self) -> f64 {

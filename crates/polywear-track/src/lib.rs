@@ -257,7 +257,10 @@ pub trait TrackModel: Send {
     /// `ΦᵀM⁻¹Φ`, in each generalised direction of a [`RailLoad`]: `[x (1/kg), y (1/kg),
     /// z (1/kg), roll about x (1/(kg m²))]`. The directions are uncoupled at a point (each
     /// is its own mode family or rail DOF). Zero for a direction the model does not have.
-    fn point_inverse_mass(&self, wheel: usize, side: Side, x_m: f64) -> [f64; 4];
+    /// Provided: [`TrackModel::cross_inverse_mass`] of the point with itself.
+    fn point_inverse_mass(&self, wheel: usize, side: Side, x_m: f64) -> [f64; 4] {
+        self.cross_inverse_mass(side, wheel, x_m, wheel, x_m)
+    }
 
     /// The rail's inverse cross mass between two points on the same `side`: the
     /// acceleration at `(wheel_b, x_b_m)` per unit load at `(wheel_a, x_a_m)`,

@@ -341,11 +341,19 @@ impl TrackModel for LumpedTrack {
         }
     }
 
-    fn point_inverse_mass(&self, wheel: usize, _side: Side, _x_m: f64) -> [f64; 4] {
-        if wheel >= self.sides.len() {
+    fn cross_inverse_mass(
+        &self,
+        _side: Side,
+        wheel_a: usize,
+        _x_a_m: f64,
+        wheel_b: usize,
+        _x_b_m: f64,
+    ) -> [f64; 4] {
+        // one rail body per wheel: no coupling through the mass between wheels
+        if wheel_a != wheel_b || wheel_a >= self.sides.len() {
             return [0.0; 4];
         }
-        let o = wheel * self.per_wheel;
+        let o = wheel_a * self.per_wheel;
         if self.per_wheel == 6 {
             [
                 0.0,
@@ -355,22 +363,6 @@ impl TrackModel for LumpedTrack {
             ]
         } else {
             [0.0, 0.0, 1.0 / self.mass[o], 0.0]
-        }
-    }
-
-    fn cross_inverse_mass(
-        &self,
-        side: Side,
-        wheel_a: usize,
-        x_a_m: f64,
-        wheel_b: usize,
-        _x_b_m: f64,
-    ) -> [f64; 4] {
-        // one rail body per wheel: no coupling through the mass between wheels
-        if wheel_a == wheel_b {
-            self.point_inverse_mass(wheel_a, side, x_a_m)
-        } else {
-            [0.0; 4]
         }
     }
 

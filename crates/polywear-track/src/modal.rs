@@ -1264,10 +1264,6 @@ impl TrackModel for ModalTrack {
         ]
     }
 
-    fn point_inverse_mass(&self, _wheel: usize, _side: Side, x_m: f64) -> [f64; 4] {
-        self.sine_kernel(x_m, x_m)
-    }
-
     fn cross_inverse_mass(
         &self,
         _side: Side,
