@@ -34,6 +34,7 @@ CASE keys (TOML; units in the names; defaults in brackets):
                       (convex positive, concave negative, inf for a straight generator)
   creepage = [xi, eta, phi_per_m]   [0, 0, 0]
   grid = [nx, ny]     elements along x and y (strips) [60, 60]
+  wear_substeps       0 ..= 256: sub-steps per slipping element for the wear [4]
   traction_bound      \"parabolic\" | \"pressure\" (FASTSIM) [parabolic for hertz, else pressure]
   density_kg_m3       wheel steel density for the wear depth [7850]
 Profile case (instead of semi_axes_m / radii): wheel_profile, rail_profile, side,
@@ -61,6 +62,7 @@ const KEYS: &[&str] = &[
     "rail_transverse_radius_m",
     "creepage",
     "grid",
+    "wear_substeps",
     "traction_bound",
     "density_kg_m3",
     "wheel_profile",
@@ -104,6 +106,7 @@ struct Case {
     rail_transverse_radius_m: Option<f64>,
     creepage: Option<[f64; 3]>,
     grid: Option<[i64; 2]>,
+    wear_substeps: Option<i64>,
     traction_bound: Option<String>,
     density_kg_m3: Option<f64>,
     wheel_profile: Option<String>,
@@ -165,6 +168,7 @@ struct Resolved {
     friction: f64,
     creepage: [f64; 3],
     grid: [usize; 2],
+    wear_substeps: usize,
     bound: TractionBound,
     density: f64,
 }
@@ -277,6 +281,18 @@ fn resolve(file: &str, text: &str, c: &Case) -> CliResult<Resolved> {
             [nx as usize, ny as usize]
         }
     };
+    let wear_substeps = match c.wear_substeps {
+        None => polywear_contact::patch::DEFAULT_WEAR_SUBSTEPS,
+        Some(m) if (0..=256).contains(&m) => m as usize,
+        Some(m) => {
+            return Err(bad(
+                file,
+                text,
+                "wear_substeps",
+                format!("{m}: allowed 0 ..= 256"),
+            ))
+        }
+    };
     let normal_model = c.normal_model.unwrap_or(NormalModel::Hertz);
     let bound = match c.traction_bound.as_deref() {
         None => {
@@ -314,6 +330,7 @@ fn resolve(file: &str, text: &str, c: &Case) -> CliResult<Resolved> {
         friction,
         creepage,
         grid,
+        wear_substeps,
         bound,
         density,
     })
@@ -329,6 +346,7 @@ fn tangential(r: &Resolved, patch: &StripPatch) -> CliResult<(TangentialResult, 
     let opts = TangentialOptions {
         elements_along_x: r.grid[0],
         bound: r.bound,
+        wear_substeps: r.wear_substeps,
         ..TangentialOptions::default()
     };
     let law = WearLaw::default();

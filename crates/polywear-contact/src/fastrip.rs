@@ -81,7 +81,14 @@ impl Fastrip {
             patch.normal_force_n,
             opts.blending,
         );
-        march(f, patch, flex, input, opts.discretisation);
+        march(
+            f,
+            patch,
+            flex,
+            input,
+            opts.discretisation,
+            opts.wear_substeps,
+        );
         let refined = opts.discretisation == Discretisation::Refined;
         let nu = input.poisson_ratio;
         let mu = input.friction;
@@ -227,6 +234,19 @@ impl Fastrip {
                 if in_adh {
                     f.sx[e] = 0.0;
                     f.sy[e] = 0.0;
+                }
+            }
+            // the wear samples: no slip in the strip theory's adhesion zone; in its slip zone
+            // the traction μ p_n in the FASTSIM direction is the FASTSIM sample's own
+            let ss = &mut f.slip_samples;
+            if ss.enabled {
+                for e in e0..e1 {
+                    for smp in ss.of_mut(e) {
+                        if smp.x_m - m_j > xb {
+                            smp.power_density_pa = 0.0;
+                            smp.slip_sq = 0.0;
+                        }
+                    }
                 }
             }
         }

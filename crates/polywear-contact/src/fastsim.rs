@@ -56,13 +56,18 @@ pub fn flexibilities(
 }
 
 /// The FASTSIM march over `fields` (tractions, slips, adhesion flags written in place).
-/// `bound_scale` multiplies `bound_pa` to give the traction bound (normally μ).
+/// With `wear_substeps > 0` every step that ends in slip, the step after it and the last
+/// stretch from the trailing element to the strip's trailing edge are marched again on a
+/// sub-grid of that many steps with the analytic bound, the slipping sub-steps stored in
+/// `fields.slip_samples` for the wear laws (the element values, and so the forces, are those
+/// of the element march).
 pub(crate) fn march(
     fields: &mut ElementFields,
     patch: &StripPatch,
     flex: [f64; 3],
     input: &TangentialInput,
     discretisation: Discretisation,
+    wear_substeps: usize,
 ) {
     let [l1, l2, l3] = flex;
     let [xi, eta, phi] = input.creepage;
@@ -71,6 +76,7 @@ pub(crate) fn march(
     let refined = discretisation == Discretisation::Refined;
     let (inv_l1, inv_l2) = (1.0 / l1, 1.0 / l2);
     let (k1, k2) = (l1 / l3 * phi, l2 / l3 * phi);
+    let n_total = fields.x_m.len();
     let ElementFields {
         row_start,
         row_y_m,
@@ -81,8 +87,21 @@ pub(crate) fn march(
         sx,
         sy,
         adhesion,
+        slip_samples,
+        profile,
         ..
     } = fields;
+    slip_samples.reset(n_total, wear_substeps > 0);
+    let sub = SubMarch {
+        n: wear_substeps,
+        dx,
+        l: [l1, l2],
+        mu,
+        eta,
+        k2,
+        refined,
+        profile: *profile,
+    };
     for j in 0..row_y_m.len() {
         let y = row_y_m[j];
         let (e0, e1) = (row_start[j], row_start[j + 1]);
@@ -104,6 +123,15 @@ pub(crate) fn march(
         let wx = xi - k1 * y;
         let (mut ux, mut uy) = (0.0_f64, 0.0_f64);
         let mut x_prev = x_lead;
+        let mut prev_slip = false;
+        // the sub-grid's own displacement at the end of the last sub-marched step: a run of
+        // refined steps continues from it (the element march's state in the slip zone is
+        // clipped to the element-average bound, not the bound at the step's start)
+        let mut fine: Option<(f64, f64)> = None;
+        // the previous step's start displacement and start x: a slip onset found at the end
+        // of this step may lie inside the previous one (its test used the element-average
+        // bound), so the sub-march of a run starts one step early
+        let mut prev_start: Option<((f64, f64), f64)> = None;
         for i in (0..n).rev() {
             let x = xr[i];
             let (step, xs) = if refined {
@@ -121,7 +149,8 @@ pub(crate) fn march(
             let mut py = uy * inv_l2;
             let g = mu * br[i];
             let p2 = px * px + py * py;
-            if p2 > g * g {
+            let slips = p2 > g * g;
+            if slips {
                 let f = g / p2.sqrt();
                 px *= f;
                 py *= f;
@@ -138,7 +167,132 @@ pub(crate) fn march(
             }
             pxr[i] = px;
             pyr[i] = py;
+            // a step whose end state adheres under the element-average bound but exceeds the
+            // analytic bound at x (near the strip ends) slips in the continuum too
+            let over_point_bound = sub.n > 0 && !slips && 4.0 * p2 > g * g && {
+                let gp = mu * sub.profile.at(strip, x).0;
+                p2 > gp * gp
+            };
+            fine = if sub.n > 0 && (slips || prev_slip || over_point_bound) {
+                if fine.is_none() {
+                    if let Some((u_p, x_p)) = prev_start {
+                        // the previous step (element i + 1), not yet sub-marched
+                        fine =
+                            Some(sub.run(slip_samples, e0 + i + 1, strip, u_p, x_p, x + step, wx));
+                    }
+                }
+                let u0 = fine.unwrap_or((uvx, uvy));
+                Some(sub.run(slip_samples, e0 + i, strip, u0, x + step, x, wx))
+            } else {
+                None
+            };
+            prev_start = Some(((uvx, uvy), x + step));
+            prev_slip = slips || over_point_bound;
         }
+        // the stretch from the trailing element to the trailing edge, where the bound falls
+        // to zero and the stored displacement is released by slip
+        let x_trail = strip.x_centre_m - strip.half_length_m;
+        if sub.n > 0 && xr[0] > x_trail {
+            let u0 = fine.unwrap_or((ux, uy));
+            sub.run(slip_samples, e0, strip, u0, xr[0], x_trail, wx);
+        }
+    }
+}
+
+/// The sub-grid march of one stretch of a strip (see [`march`]).
+struct SubMarch {
+    n: usize,
+    /// The element grid step, m: a stretch shorter than it gets proportionally fewer steps.
+    dx: f64,
+    l: [f64; 2],
+    mu: f64,
+    eta: f64,
+    k2: f64,
+    refined: bool,
+    profile: crate::patch::BoundProfile,
+}
+
+impl SubMarch {
+    /// March from `x_hi` (displacement `u0`) down to `x_lo` in equal steps (`n` per element
+    /// length), pushing the slipping sub-steps as samples of element `e` (appended to its
+    /// range, which must be the last one written); returns the displacement at `x_lo`.
+    #[allow(clippy::too_many_arguments)]
+    fn run(
+        &self,
+        out: &mut crate::patch::SlipSamples,
+        e: usize,
+        strip: &crate::patch::Strip,
+        u0: (f64, f64),
+        x_hi: f64,
+        x_lo: f64,
+        wx: f64,
+    ) -> (f64, f64) {
+        // within the strip: a strip shorter than one element has its element centre outside
+        let c = strip.half_length_m;
+        let x_hi = x_hi.min(strip.x_centre_m + c);
+        let x_lo = x_lo.max(strip.x_centre_m - c);
+        let span = x_hi - x_lo;
+        if !(span > 0.0 && c > 0.0) {
+            return u0;
+        }
+        let n = ((self.n as f64 * span / self.dx).ceil() as usize).clamp(2, self.n.max(2));
+        let h = span / n as f64;
+        let inv_h = 1.0 / h;
+        let [l1, l2] = self.l;
+        let (il1, il2) = (1.0 / l1, 1.0 / l2);
+        let (mut ux, mut uy) = u0;
+        let start = out.samples.len() as u32;
+        let pr = &self.profile;
+        let inv_c = 1.0 / c;
+        let peak = strip.peak_pressure_pa;
+        // bound/μ = kb w (parabolic) or kb √w (pressure), w = 1 − u²
+        let kb = if pr.parabolic {
+            pr.bound_factor * 4.0 / 3.0 * peak * peak / pr.p0_eq_pa
+        } else {
+            pr.bound_factor * peak
+        };
+        let kp = pr.pressure_factor * peak;
+        let xs_off = if self.refined { 0.5 * h } else { h / 6.0 };
+        for k in 1..=n {
+            let x = x_hi - k as f64 * h;
+            let wy = self.eta + self.k2 * (x + xs_off);
+            let (bx, by) = (ux, uy);
+            ux -= h * wx;
+            uy -= h * wy;
+            let (mut px, mut py) = (ux * il1, uy * il2);
+            let u = (x - strip.x_centre_m) * inv_c;
+            let w = (1.0 - u * u).max(0.0);
+            let g = self.mu * if pr.parabolic { kb * w } else { kb * w.sqrt() };
+            let p2 = px * px + py * py;
+            if p2 > g * g {
+                let f = g / p2.sqrt();
+                px *= f;
+                py *= f;
+                ux = l1 * px;
+                uy = l2 * py;
+                let sx = (ux - bx + h * wx) * inv_h;
+                let sy = (uy - by + h * wy) * inv_h;
+                // the slip is the sub-step's central difference: pair it with the traction at
+                // the middle of the sub-step (second order)
+                let (tx, ty) = (0.5 * (px + bx * il1), 0.5 * (py + by * il2));
+                out.samples.push(crate::patch::SlipSample {
+                    x_m: x,
+                    len_m: h,
+                    power_density_pa: (tx * sx + ty * sy).abs(),
+                    pressure_sq_pa2: kp * kp * w,
+                    slip_sq: sx * sx + sy * sy,
+                });
+            }
+        }
+        let end = out.samples.len() as u32;
+        let r = &mut out.range[e];
+        if r.0 == r.1 {
+            *r = (start, end);
+        } else {
+            debug_assert_eq!(r.1, start, "sub-samples of an element must be contiguous");
+            r.1 = end;
+        }
+        (ux, uy)
     }
 }
 
@@ -183,6 +337,7 @@ impl Fastsim {
             flex,
             input,
             self.options.discretisation,
+            self.options.wear_substeps,
         );
         let (fx, fy, mz, adh) = self.fields.totals();
         Ok(TangentialResult {

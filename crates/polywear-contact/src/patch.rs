@@ -136,6 +136,20 @@ pub struct TangentialOptions {
     /// Rescale the bound so that its element integral equals the patch's normal force
     /// (then full sliding gives exactly `|F| = μN`). CONTACT does not.
     pub normalise_bound: bool,
+    /// Sub-steps per element of the wear integration in the slip zone (0: off, the wear laws
+    /// use the element values). Default 4. At the creepages of tangent track FASTSIM's slip
+    /// zone is a fraction of one element, and the USFD rate is a strongly non-linear function
+    /// of the local `Tγ/A`: on element values the mass loss of a tread patch changed 4×
+    /// (5.0 → 21.4 µg/m) between 20 and 1280 elements along x while the forces agreed to
+    /// 1.6 %. The march is repeated on a sub-grid of this many steps, with the analytic bound,
+    /// over every step that slips (or exceeds the analytic bound at its end), the step before
+    /// such a run and the one after it, and from the trailing element to the strip's trailing
+    /// edge, where the stored displacement is released; the power density of a sub-step
+    /// pairs its central-difference slip with the traction at its middle (second order). The
+    /// wear laws integrate over those samples ([`SlipSamples`]); the forces are those of the
+    /// element march. With 4 the mass loss is within 0.6 % of its converged value at 20
+    /// elements along x and 1.1 % at 10 (test `usfd_wear_converges_with_the_grid`).
+    pub wear_substeps: usize,
 }
 
 impl Default for TangentialOptions {
@@ -146,9 +160,13 @@ impl Default for TangentialOptions {
             bound: TractionBound::Parabolic,
             blending: true,
             normalise_bound: true,
+            wear_substeps: DEFAULT_WEAR_SUBSTEPS,
         }
     }
 }
+
+/// Default [`TangentialOptions::wear_substeps`].
+pub const DEFAULT_WEAR_SUBSTEPS: usize = 4;
 
 impl TangentialOptions {
     /// CONTACT's settings for the method (`fastsim`: parabolic bound; `fastrip`: elliptic
@@ -160,6 +178,7 @@ impl TangentialOptions {
             bound,
             blending: true,
             normalise_bound: false,
+            wear_substeps: DEFAULT_WEAR_SUBSTEPS,
         }
     }
 }
@@ -254,10 +273,100 @@ pub struct ElementFields {
     pub sy: Vec<f64>,
     /// True where the element adheres.
     pub adhesion: Vec<bool>,
+    /// Sub-element samples of the slip zone for the wear laws (filled by the march when
+    /// [`TangentialOptions::wear_substeps`] > 0).
+    pub slip_samples: SlipSamples,
+    /// The analytic bound and pressure along the strips (for the sub-element samples).
+    pub(crate) profile: BoundProfile,
     /// Cache of the last layout in units of (a_eq, p0_eq): a patch of the same normalised
     /// shape (every Hertz patch with the same strip count, whatever a, b and N) is rescaled
     /// instead of rebuilt.
     cache: LayoutCache,
+}
+
+/// Samples of the FASTSIM march on a sub-grid of the slipping elements, where the wear laws
+/// integrate the local frictional power (see [`TangentialOptions::wear_substeps`]). Only
+/// slipping sub-steps are stored; element `e` owns `samples[range[e].0..range[e].1]`.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct SlipSamples {
+    /// True when the samples replace the element values in the wear laws.
+    pub enabled: bool,
+    /// Per element: its samples' index range (empty when none slip).
+    pub range: Vec<(u32, u32)>,
+    /// The slipping sub-steps.
+    pub samples: Vec<SlipSample>,
+}
+
+/// One slipping sub-step of the wear sub-grid.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct SlipSample {
+    /// Position (end of the sub-step), m.
+    pub x_m: f64,
+    /// Sub-step length, m.
+    pub len_m: f64,
+    /// Frictional power density per unit rolling speed `|τ·s|` of the sub-step (its
+    /// central-difference slip with the traction at its middle), Pa.
+    pub power_density_pa: f64,
+    /// Square of the normal pressure at the sample, Pa² (squares keep the square roots out of
+    /// the march; only the Archard law needs the values).
+    pub pressure_sq_pa2: f64,
+    /// Square of the local slip per unit rolling distance.
+    pub slip_sq: f64,
+}
+
+impl SlipSamples {
+    /// Clear for `n` elements, enabled or not.
+    pub(crate) fn reset(&mut self, n: usize, enabled: bool) {
+        self.enabled = enabled;
+        self.range.clear();
+        self.range.resize(n, (0, 0));
+        self.samples.clear();
+    }
+
+    /// The samples of element `e`.
+    pub fn of(&self, e: usize) -> &[SlipSample] {
+        let (a, b) = self.range[e];
+        &self.samples[a as usize..b as usize]
+    }
+
+    /// The samples of element `e`, mutable.
+    pub fn of_mut(&mut self, e: usize) -> &mut [SlipSample] {
+        let (a, b) = self.range[e];
+        &mut self.samples[a as usize..b as usize]
+    }
+}
+
+/// The analytic traction bound and pressure of a strip at any x, as the grid build scaled
+/// them: bound `f_b (4/3)(p_j²/p0)(1 − u²)` (parabolic) or `f_b p_j √(1 − u²)` (pressure),
+/// pressure `f_p p_j √(1 − u²)`, `u = (x − x_c)/c`, with the normalisation factors `f_b`, `f_p`
+/// (1 without [`TangentialOptions::normalise_bound`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub(crate) struct BoundProfile {
+    pub parabolic: bool,
+    pub p0_eq_pa: f64,
+    pub bound_factor: f64,
+    pub pressure_factor: f64,
+}
+
+impl BoundProfile {
+    /// `(bound/μ, pressure)` at `x` on `strip`, Pa.
+    #[inline]
+    pub fn at(&self, strip: &Strip, x_m: f64) -> (f64, f64) {
+        let c = strip.half_length_m;
+        if c <= 0.0 {
+            return (0.0, 0.0);
+        }
+        let u = (x_m - strip.x_centre_m) / c;
+        let w = (1.0 - u * u).max(0.0);
+        let p = strip.peak_pressure_pa;
+        let sh = w.sqrt();
+        let bound = if self.parabolic {
+            4.0 / 3.0 * p * p / self.p0_eq_pa * w
+        } else {
+            p * sh
+        };
+        (self.bound_factor * bound, self.pressure_factor * p * sh)
+    }
 }
 
 /// The normalised layout of the last build (see [`ElementFields::build`]).
@@ -274,6 +383,8 @@ struct LayoutCache {
     len: Vec<f64>,
     pressure: Vec<f64>,
     bound: Vec<f64>,
+    /// The normalisation factors of that build (scale-free).
+    factors: (f64, f64),
 }
 
 /// `asin(x)` to 2e-8 absolute (Abramowitz & Stegun 4.4.46), about 3× cheaper than libm's.
@@ -407,6 +518,7 @@ impl ElementFields {
         c.pressure.extend(self.pressure_pa.iter().map(|v| v * ip));
         c.bound.clear();
         c.bound.extend(self.bound_pa.iter().map(|v| v * ip));
+        c.factors = (self.profile.bound_factor, self.profile.pressure_factor);
     }
 
     fn rescale_from_cache(&mut self, patch: &StripPatch, a_eq: f64, _b_eq: f64, p0_eq: f64) {
@@ -429,6 +541,8 @@ impl ElementFields {
         for (d, v) in self.bound_pa.iter_mut().zip(&c.bound) {
             *d = v * p0_eq;
         }
+        self.profile.p0_eq_pa = p0_eq;
+        (self.profile.bound_factor, self.profile.pressure_factor) = c.factors;
     }
 
     fn build_full(&mut self, patch: &StripPatch, opts: &TangentialOptions) {
@@ -543,16 +657,24 @@ impl ElementFields {
             }
         }
         self.row_start.push(self.x_m.len());
+        self.profile = BoundProfile {
+            parabolic,
+            p0_eq_pa: p0_eq,
+            bound_factor: 1.0,
+            pressure_factor: 1.0,
+        };
         if opts.normalise_bound {
             let n = patch.normal_force_n;
             let dy = self.dy_m;
             if tot_b > 0.0 {
                 let f = n / (tot_b * dy);
                 self.bound_pa.iter_mut().for_each(|b| *b *= f);
+                self.profile.bound_factor = f;
             }
             if tot_p > 0.0 {
                 let f = n / (tot_p * dy);
                 self.pressure_pa.iter_mut().for_each(|b| *b *= f);
+                self.profile.pressure_factor = f;
             }
         }
         // tractions, slips and flags are all written by the solvers: no zeroing needed

@@ -240,18 +240,23 @@ pub fn patch_wear(
             // Eq. 12–13: rigid slip
             out.wear_number_n +=
                 ((px * (xi - phi * y)).abs() + (py * (eta + phi * x)).abs()) * len * dy;
-            // depth per passage of this element, m
-            let dz = match law {
-                WearLaw::Usfd(p) => {
-                    // Tγ/A in N/mm² (Pa · 1e-6); K µg/(m·mm²) = 1e-3 kg/(m·m²)
-                    let tg = (px * sx + py * sy).abs() * 1e-6;
-                    p.rate_ug_per_m_mm2(tg) * 1e-3 * len / density_kg_m3
-                }
-                WearLaw::Archard(p) => {
-                    let s = (sx * sx + sy * sy).sqrt();
-                    let pr = fields.pressure_pa[e];
-                    let k = p.coefficient(pr, s * p.rolling_speed_m_s);
-                    k * pr * s * len / p.hardness_pa
+            // depth per passage of this element, m: over the slip samples of the element
+            // where the march made them, else from the element values
+            let dz = if fields.slip_samples.enabled {
+                sampled_depth(&fields.slip_samples, e, law, density_kg_m3)
+            } else {
+                match law {
+                    WearLaw::Usfd(p) => {
+                        // Tγ/A in N/mm² (Pa · 1e-6); K µg/(m·mm²) = 1e-3 kg/(m·m²)
+                        let tg = (px * sx + py * sy).abs() * 1e-6;
+                        p.rate_ug_per_m_mm2(tg) * 1e-3 * len / density_kg_m3
+                    }
+                    WearLaw::Archard(p) => {
+                        let s = (sx * sx + sy * sy).sqrt();
+                        let pr = fields.pressure_pa[e];
+                        let k = p.coefficient(pr, s * p.rolling_speed_m_s);
+                        k * pr * s * len / p.hardness_pa
+                    }
                 }
             };
             depth += dz;
@@ -268,6 +273,31 @@ pub fn patch_wear(
     }
     out.mass_loss_ug_per_m = mass_kg_per_m * 1e9;
     out
+}
+
+/// The depth per passage removed over the slip samples of element `e`, m.
+fn sampled_depth(
+    samples: &crate::patch::SlipSamples,
+    e: usize,
+    law: &WearLaw,
+    density_kg_m3: f64,
+) -> f64 {
+    let mut dz = 0.0;
+    for smp in samples.of(e) {
+        let h = smp.len_m;
+        dz += match law {
+            WearLaw::Usfd(p) => {
+                let tg = smp.power_density_pa * 1e-6;
+                p.rate_ug_per_m_mm2(tg) * 1e-3 * h / density_kg_m3
+            }
+            WearLaw::Archard(p) => {
+                let (pr, s) = (smp.pressure_sq_pa2.sqrt(), smp.slip_sq.sqrt());
+                let kc = p.coefficient(pr, s * p.rolling_speed_m_s);
+                kc * pr * s * h / p.hardness_pa
+            }
+        };
+    }
+    dz
 }
 
 #[cfg(test)]

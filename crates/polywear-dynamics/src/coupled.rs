@@ -354,6 +354,9 @@ pub struct PassOptions {
     pub channels: Vec<String>,
     /// Elements along x of the FASTSIM grid (≥ 4). Default 20.
     pub fastsim_elements_x: usize,
+    /// Sub-steps per slipping element of the wear integration (0 ..= 256; 0 uses the element
+    /// values). Default 4 (see `polywear_contact::patch::TangentialOptions::wear_substeps`).
+    pub wear_substeps: usize,
     /// Strips across the Hertz patch (≥ 3). Default 15.
     pub strips: usize,
     /// Height of the contact point above the rail's torsion axis (lever of the lateral
@@ -410,6 +413,7 @@ impl Default for PassOptions {
             record_every: 1,
             channels: Vec::new(),
             fastsim_elements_x: 20,
+            wear_substeps: polywear_contact::patch::DEFAULT_WEAR_SUBSTEPS,
             strips: 15,
             rail_contact_height_m: 0.1,
             circumference_m: 3.927,
@@ -446,6 +450,13 @@ impl PassOptions {
         }
         if self.strips < 3 {
             return Err(ParamError::new("strips", self.strips, ">= 3"));
+        }
+        if self.wear_substeps > 256 {
+            return Err(ParamError::new(
+                "wear_substeps",
+                self.wear_substeps,
+                "0 ..= 256",
+            ));
         }
         check_non_negative("rail_contact_height_m", self.rail_contact_height_m)?;
         check_positive("circumference_m", self.circumference_m)?;
@@ -824,6 +835,7 @@ impl CoupledSystem {
         let material = CombinedMaterial::identical(2.06e11, 0.28)?;
         let topt = TangentialOptions {
             elements_along_x: options.fastsim_elements_x,
+            wear_substeps: options.wear_substeps,
             ..TangentialOptions::default()
         };
         let n_w = vehicle.wheelsets.len();

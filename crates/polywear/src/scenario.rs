@@ -254,8 +254,9 @@ pub struct ContactSection {
     /// time), see the dynamics crate docs.
     pub normal_model: polywear_contact::params::NormalModel,
     /// Tangential contact in the dynamics: `"fastsim"` (default) or `"fastrip"`. FaStrip's
-    /// strip-theory slip zone vanishes at the tiny creepages of tangent track, so its wear
-    /// (which uses the slip) is zero there: FASTSIM is the default for wear.
+    /// forces are the strip theory's; its wear uses FASTSIM's slip where the strip theory
+    /// slips (on the tread patches measured the USFD wear is the same as FASTSIM's with the
+    /// pressure bound).
     pub tangential_model: polywear_contact::params::TangentialModel,
     /// Wheel profile: a built-in name (`S1002-D1250` default: the S1002 tread on a 1.25 m
     /// wheel, standing in for the seed's JM3, whose definition is not public; `S1002`) or a
@@ -277,6 +278,11 @@ pub struct ContactSection {
     /// Elements along the rolling direction of the FASTSIM grid (default 20: within 0.11 %
     /// of μN of a 240×240 grid for creepage cases, the contact crate's convergence test).
     pub elements_along_x: usize,
+    /// Sub-steps per slipping element of the wear integration (default 4; 0 ..= 256, 0 uses
+    /// the element values). The slip zone of tangent-track creepages is a fraction of one
+    /// element: on element values the USFD wear depends on `elements_along_x` (4× between
+    /// 20 and 1280); with 4 sub-steps it is within 0.6 % of the converged value.
+    pub wear_substeps: usize,
 }
 
 impl Default for ContactSection {
@@ -292,6 +298,7 @@ impl Default for ContactSection {
             wheel_density_kg_per_m3: 7850.0,
             strips: 15,
             elements_along_x: 20,
+            wear_substeps: polywear_contact::patch::DEFAULT_WEAR_SUBSTEPS,
         }
     }
 }
@@ -328,6 +335,13 @@ impl ContactSection {
                 "elements_along_x",
                 self.elements_along_x,
                 "4 ..= 200",
+            ));
+        }
+        if self.wear_substeps > 256 {
+            return Err(ParamError::new(
+                "wear_substeps",
+                self.wear_substeps,
+                "0 ..= 256",
             ));
         }
         Ok(())
