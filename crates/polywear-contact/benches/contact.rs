@@ -143,7 +143,37 @@ fn cpu_report() {
             );
         }
     }
-    let hz = HertzPatch::from_curvatures(ac, bc, 1.25e5, mat.contact_modulus_pa).unwrap();
+    // the dynamics' grid (20 along x, 15 strips) at a tangent-track creepage, with the wear's
+    // slip-zone sub-grid off and on
+    let tread = TangentialInput {
+        creepage: [2e-4, 5e-4, -0.1],
+        friction: 0.55,
+        ..input
+    };
+    let hz = HertzPatch::from_curvatures(ac, bc, 1.22e5, mat.contact_modulus_pa).unwrap();
+    let patch15 = StripPatch::hertz(hz.a_m, hz.b_m, hz.normal_force_n, 15);
+    for m in [0usize, 4, 8] {
+        let mut fs = Fastsim::new(TangentialOptions {
+            elements_along_x: 20,
+            wear_substeps: m,
+            ..TangentialOptions::default()
+        });
+        if let Some(us) = cpu_us_per_call(|| {
+            let r = fs.solve(black_box(&patch15), black_box(&tread)).unwrap();
+            let w = patch_wear(
+                fs.fields(),
+                tread.creepage,
+                &WearLaw::default(),
+                STEEL_DENSITY_KG_M3,
+                None,
+            );
+            black_box((r, w));
+        }) {
+            println!(
+                "CPU time: fastsim+usfd 20 x 15 strips, tread creepage, wear sub-steps {m}: {us:.2} µs/eval"
+            );
+        }
+    }
     let patch30 = StripPatch::hertz(hz.a_m, hz.b_m, hz.normal_force_n, 30);
     let mut fr = Fastrip::new(TangentialOptions {
         elements_along_x: 30,

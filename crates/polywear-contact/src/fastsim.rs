@@ -56,8 +56,9 @@ pub fn flexibilities(
 }
 
 /// The FASTSIM march over `fields` (tractions, slips, adhesion flags written in place).
-/// With `wear_substeps > 0` every step that ends in slip, the step after it and the last
-/// stretch from the trailing element to the strip's trailing edge are marched again on a
+/// With `wear_substeps > 0` every step that ends in slip (or above the analytic bound), the
+/// step after it and the last stretch from the trailing element to the strip's trailing edge
+/// are marched again on a
 /// sub-grid of that many steps with the analytic bound, the slipping sub-steps stored in
 /// `fields.slip_samples` for the wear laws (the element values, and so the forces, are those
 /// of the element march).
@@ -94,8 +95,9 @@ pub(crate) fn march(
     slip_samples.reset(n_total, wear_substeps > 0);
     let sub = SubMarch {
         n: wear_substeps,
-        dx,
+        inv_dx_n: wear_substeps as f64 / dx,
         l: [l1, l2],
+        inv_l: [inv_l1, inv_l2],
         mu,
         eta,
         k2,
@@ -119,6 +121,7 @@ pub(crate) fn march(
         assert!(br.len() == n && pxr.len() == n && pyr.len() == n && sxr.len() == n);
         assert!(syr.len() == n && ar.len() == n);
         let strip = &patch.strips[j];
+        let sst = sub.strip(strip);
         let x_lead = strip.x_centre_m + strip.half_length_m;
         let wx = xi - k1 * y;
         let (mut ux, mut uy) = (0.0_f64, 0.0_f64);
@@ -128,10 +131,6 @@ pub(crate) fn march(
         // refined steps continues from it (the element march's state in the slip zone is
         // clipped to the element-average bound, not the bound at the step's start)
         let mut fine: Option<(f64, f64)> = None;
-        // the previous step's start displacement and start x: a slip onset found at the end
-        // of this step may lie inside the previous one (its test used the element-average
-        // bound), so the sub-march of a run starts one step early
-        let mut prev_start: Option<((f64, f64), f64)> = None;
         for i in (0..n).rev() {
             let x = xr[i];
             let (step, xs) = if refined {
@@ -168,25 +167,20 @@ pub(crate) fn march(
             pxr[i] = px;
             pyr[i] = py;
             // a step whose end state adheres under the element-average bound but exceeds the
-            // analytic bound at x (near the strip ends) slips in the continuum too
-            let over_point_bound = sub.n > 0 && !slips && 4.0 * p2 > g * g && {
+            // analytic bound at x slips in the continuum too. Only the end elements of a strip
+            // can: an interior element is centred on x, and the average of a concave bound
+            // over it is below its centre value.
+            let end_element = i == 0 || i + 1 == n;
+            let over_point_bound = sub.n > 0 && !slips && end_element && {
                 let gp = mu * sub.profile.at(strip, x).0;
                 p2 > gp * gp
             };
             fine = if sub.n > 0 && (slips || prev_slip || over_point_bound) {
-                if fine.is_none() {
-                    if let Some((u_p, x_p)) = prev_start {
-                        // the previous step (element i + 1), not yet sub-marched
-                        fine =
-                            Some(sub.run(slip_samples, e0 + i + 1, strip, u_p, x_p, x + step, wx));
-                    }
-                }
                 let u0 = fine.unwrap_or((uvx, uvy));
-                Some(sub.run(slip_samples, e0 + i, strip, u0, x + step, x, wx))
+                Some(sub.run(slip_samples, e0 + i, &sst, u0, x + step, x, wx))
             } else {
                 None
             };
-            prev_start = Some(((uvx, uvy), x + step));
             prev_slip = slips || over_point_bound;
         }
         // the stretch from the trailing element to the trailing edge, where the bound falls
@@ -194,7 +188,7 @@ pub(crate) fn march(
         let x_trail = strip.x_centre_m - strip.half_length_m;
         if sub.n > 0 && xr[0] > x_trail {
             let u0 = fine.unwrap_or((ux, uy));
-            sub.run(slip_samples, e0, strip, u0, xr[0], x_trail, wx);
+            sub.run(slip_samples, e0, &sst, u0, xr[0], x_trail, wx);
         }
     }
 }
@@ -202,9 +196,11 @@ pub(crate) fn march(
 /// The sub-grid march of one stretch of a strip (see [`march`]).
 struct SubMarch {
     n: usize,
-    /// The element grid step, m: a stretch shorter than it gets proportionally fewer steps.
-    dx: f64,
+    /// `n` over the element grid step, 1/m: a stretch shorter than an element gets
+    /// proportionally fewer steps.
+    inv_dx_n: f64,
     l: [f64; 2],
+    inv_l: [f64; 2],
     mu: f64,
     eta: f64,
     k2: f64,
@@ -213,56 +209,74 @@ struct SubMarch {
 }
 
 impl SubMarch {
+    /// The per-strip constants of [`SubMarch::run`].
+    fn strip(&self, strip: &crate::patch::Strip) -> SubStrip {
+        let pr = &self.profile;
+        let c = strip.half_length_m;
+        let peak = strip.peak_pressure_pa;
+        SubStrip {
+            x_centre_m: strip.x_centre_m,
+            half_length_m: c,
+            inv_c: if c > 0.0 { 1.0 / c } else { 0.0 },
+            // bound/μ = kb w (parabolic) or kb √w (pressure), w = 1 − u²
+            kb: if pr.parabolic {
+                pr.bound_factor * 4.0 / 3.0 * peak * peak / pr.p0_eq_pa
+            } else {
+                pr.bound_factor * peak
+            },
+            kp: pr.pressure_factor * peak,
+        }
+    }
+
     /// March from `x_hi` (displacement `u0`) down to `x_lo` in equal steps (`n` per element
     /// length), pushing the slipping sub-steps as samples of element `e` (appended to its
     /// range, which must be the last one written); returns the displacement at `x_lo`.
     #[allow(clippy::too_many_arguments)]
+    #[inline]
     fn run(
         &self,
         out: &mut crate::patch::SlipSamples,
         e: usize,
-        strip: &crate::patch::Strip,
+        st: &SubStrip,
         u0: (f64, f64),
         x_hi: f64,
         x_lo: f64,
         wx: f64,
     ) -> (f64, f64) {
         // within the strip: a strip shorter than one element has its element centre outside
-        let c = strip.half_length_m;
-        let x_hi = x_hi.min(strip.x_centre_m + c);
-        let x_lo = x_lo.max(strip.x_centre_m - c);
+        let c = st.half_length_m;
+        let x_hi = x_hi.min(st.x_centre_m + c);
+        let x_lo = x_lo.max(st.x_centre_m - c);
         let span = x_hi - x_lo;
         if !(span > 0.0 && c > 0.0) {
             return u0;
         }
-        let n = ((self.n as f64 * span / self.dx).ceil() as usize).clamp(2, self.n.max(2));
+        let n = ((span * self.inv_dx_n).ceil() as usize).clamp(2, self.n.max(2));
         let h = span / n as f64;
-        let inv_h = 1.0 / h;
+        let inv_h = n as f64 / span;
         let [l1, l2] = self.l;
-        let (il1, il2) = (1.0 / l1, 1.0 / l2);
+        let [il1, il2] = self.inv_l;
         let (mut ux, mut uy) = u0;
         let start = out.samples.len() as u32;
-        let pr = &self.profile;
-        let inv_c = 1.0 / c;
-        let peak = strip.peak_pressure_pa;
-        // bound/μ = kb w (parabolic) or kb √w (pressure), w = 1 − u²
-        let kb = if pr.parabolic {
-            pr.bound_factor * 4.0 / 3.0 * peak * peak / pr.p0_eq_pa
-        } else {
-            pr.bound_factor * peak
-        };
-        let kp = pr.pressure_factor * peak;
+        let parabolic = self.profile.parabolic;
         let xs_off = if self.refined { 0.5 * h } else { h / 6.0 };
+        let (hwx, mu) = (h * wx, self.mu);
         for k in 1..=n {
             let x = x_hi - k as f64 * h;
             let wy = self.eta + self.k2 * (x + xs_off);
             let (bx, by) = (ux, uy);
-            ux -= h * wx;
-            uy -= h * wy;
+            let hwy = h * wy;
+            ux -= hwx;
+            uy -= hwy;
             let (mut px, mut py) = (ux * il1, uy * il2);
-            let u = (x - strip.x_centre_m) * inv_c;
+            let u = (x - st.x_centre_m) * st.inv_c;
             let w = (1.0 - u * u).max(0.0);
-            let g = self.mu * if pr.parabolic { kb * w } else { kb * w.sqrt() };
+            let g = mu
+                * if parabolic {
+                    st.kb * w
+                } else {
+                    st.kb * w.sqrt()
+                };
             let p2 = px * px + py * py;
             if p2 > g * g {
                 let f = g / p2.sqrt();
@@ -270,8 +284,8 @@ impl SubMarch {
                 py *= f;
                 ux = l1 * px;
                 uy = l2 * py;
-                let sx = (ux - bx + h * wx) * inv_h;
-                let sy = (uy - by + h * wy) * inv_h;
+                let sx = (ux - bx + hwx) * inv_h;
+                let sy = (uy - by + hwy) * inv_h;
                 // the slip is the sub-step's central difference: pair it with the traction at
                 // the middle of the sub-step (second order)
                 let (tx, ty) = (0.5 * (px + bx * il1), 0.5 * (py + by * il2));
@@ -279,7 +293,7 @@ impl SubMarch {
                     x_m: x,
                     len_m: h,
                     power_density_pa: (tx * sx + ty * sy).abs(),
-                    pressure_sq_pa2: kp * kp * w,
+                    pressure_sq_pa2: st.kp * st.kp * w,
                     slip_sq: sx * sx + sy * sy,
                 });
             }
@@ -294,6 +308,15 @@ impl SubMarch {
         }
         (ux, uy)
     }
+}
+
+/// Per-strip constants of the sub-grid march.
+struct SubStrip {
+    x_centre_m: f64,
+    half_length_m: f64,
+    inv_c: f64,
+    kb: f64,
+    kp: f64,
 }
 
 /// FASTSIM solver holding its element buffers (reused between calls: after the first call on

@@ -142,8 +142,8 @@ pub struct TangentialOptions {
     /// of the local `Tγ/A`: on element values the mass loss of a tread patch changed 4×
     /// (5.0 → 21.4 µg/m) between 20 and 1280 elements along x while the forces agreed to
     /// 1.6 %. The march is repeated on a sub-grid of this many steps, with the analytic bound,
-    /// over every step that slips (or exceeds the analytic bound at its end), the step before
-    /// such a run and the one after it, and from the trailing element to the strip's trailing
+    /// over every step that slips (or exceeds the analytic bound at its end), the step after
+    /// such a run, and from the trailing element to the strip's trailing
     /// edge, where the stored displacement is released; the power density of a sub-step
     /// pairs its central-difference slip with the traction at its middle (second order). The
     /// wear laws integrate over those samples ([`SlipSamples`]); the forces are those of the
