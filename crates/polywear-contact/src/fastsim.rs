@@ -58,10 +58,9 @@ pub fn flexibilities(
 /// The FASTSIM march over `fields` (tractions, slips, adhesion flags written in place).
 /// With `wear_substeps > 0` every step that ends in slip (or above the analytic bound), the
 /// step after it and the last stretch from the trailing element to the strip's trailing edge
-/// are marched again on a
-/// sub-grid of that many steps with the analytic bound, the slipping sub-steps stored in
-/// `fields.slip_samples` for the wear laws (the element values, and so the forces, are those
-/// of the element march).
+/// are marched again on a sub-grid of that many steps with the analytic bound, the slipping
+/// sub-steps stored in `fields.slip_samples` for the wear laws (the element values, and so
+/// the forces, are those of the element march).
 pub(crate) fn march(
     fields: &mut ElementFields,
     patch: &StripPatch,

@@ -19,7 +19,9 @@
 //! * [`hertz`]: exact Hertz (AGM elliptic integrals), `K_H` of `N = K_H δ^1.5`, materials.
 //! * [`kalker`]: C11, C22, C23, C33 interpolated as CONTACT does; linear-theory forces.
 //! * [`patch`]: [`patch::StripPatch`] (the patch every normal model produces), the tangential
-//!   input/options/result types and the element fields kept for the wear laws.
+//!   input/options/result types and the element fields kept for the wear laws, with the
+//!   slip zone's sub-grid samples ([`patch::SlipSamples`]) that make the wear independent of
+//!   the element grid.
 //! * [`fastsim`], [`fastrip`]: FASTSIM and (modified) FaStrip solvers holding their buffers.
 //! * [`wear`]: USFD and Archard (Jendel map) laws, Eq. 11 depth per pass, Eq. 12 wear number.
 //! * `profile`, `geometry`, `kp`, `wheel_rail`: profiles, contact geometry, Kik-Piotrowski.

@@ -8,16 +8,16 @@
 //! rail divided by the rolling speed (Kalker's sign).
 //!
 //! # Contact models (`PassOptions::normal_model`, `tangential_model`)
-//! Hertz + FASTSIM is the default, KP + FaStrip the option. Measured with
+//! Hertz + FASTSIM is the default, KP or MKP-Yaw + FaStrip the option. Measured with
 //! `polywear simulate paper-polygon-model-iii` (Model-III, four flexible wheelsets, both
-//! rails modal to 2 kHz, S1002 on CHN60, Δt = 1e-4 s, one thread, December 2026): Hertz +
-//! FASTSIM 1.4 simulated s per wall s; KP + FASTSIM 0.65, KP + FaStrip 0.46, MKP-Yaw +
-//! FASTSIM 0.47, MKP-Yaw + FaStrip 0.43. The non-Hertzian options are below real time,
-//! which issue 4 rules out ("never slower than real time"), so they are not the default.
-//! They also leave a limit cycle of the creep loop at the Nyquist frequency (2e-5–5e-4 in the
-//! lateral creepage at 75 km/h even at 5e-5 s, above 1e-3 at 1e-4 s, which stops the pass):
-//! the implicit rail-head correction's linearised coefficient, summed over the KP patches,
-//! misses the solver's slope (see "Implicit rail-head creep damping").
+//! rails modal to 2 kHz, S1002 on CHN60, Δt = 1e-4 s, one thread, 18 December 2026, best of
+//! several runs on a noisy 2-core machine): Hertz + FASTSIM 0.84 simulated s per wall s with
+//! the wear's slip-zone sub-grid (1.22 without it, `contact.wear_substeps = 0`), MKP-Yaw +
+//! FaStrip 0.34. Both are below real time, which issue 4 rules out ("never slower than real
+//! time"); the non-Hertzian option is not the default for that reason. Its former limit
+//! cycle of the creep loop at the Nyquist frequency is gone since the contacts of a rail are
+//! solved together and the creep damping's saturation factor takes the larger of the secant
+//! and the Johnson–Vermeulen tangent (see "Implicit rail-head creep damping").
 //! Where their time goes (perf, MKP-Yaw + FaStrip): FaStrip's solve 19 %, the KPEC
 //! ellipse-ratio equation (`kp::hertz_ratio`, solved per patch and step) 14 %, the element
 //! fields for the wear 11 %, the KP patch build 11 %. On a tread contact the two agree: on the
@@ -32,10 +32,12 @@
 //!
 //! # Performance (single thread)
 //! Model-III polygon pass (above): 0.62 simulated s per wall s in session 2 (Δt = 5e-5 s,
-//! rail modes to 3 kHz, 100 Hz rail-velocity filter), 1.4 now (Δt = 1e-4 s with the
-//! implicit rail-head creep, 2 kHz, span count even and 7-smooth). The README's main job (20
-//! iterations, the reference pass on a second thread) 118 s → 41–49 s wall. Where the time goes
-//! (perf, Model-III, Hertz + FASTSIM): the modal track ≈ 35 % (its accelerations 8 %, the
+//! rail modes to 3 kHz, 100 Hz rail-velocity filter), 1.4 in session 4 (Δt = 1e-4 s with the
+//! implicit rail-head creep, 2 kHz, span count even and 7-smooth), 0.84 with the wear's
+//! slip-zone sub-grid (session 5; its sub-march is about 19 % of the profile and the point-bound
+//! checks of the element march a few per cent more). The README's main job (20 iterations, the
+//! reference pass on a second thread) 118 s → 41–49 s wall in session 4. Where the time went
+//! before the sub-grid (perf, Model-III, Hertz + FASTSIM): the modal track ≈ 35 % (its accelerations 8 %, the
 //! rail-point sums 7 % + the creep correction's projection 2.4 %, the load projections 5.7 %,
 //! the sleeper sine transforms ≈ 9 %, the sin tables 2.6 %), FASTSIM + element fields + wear
 //! ≈ 24 %, the contact geometry table (built once per system) ≈ 8 % of a 2.6 s pass, the

@@ -50,11 +50,12 @@ fn change_band_rms(preset: &str, bands: &[(usize, usize)]) -> Vec<f64> {
 /// Seed §3.2 / Figure 13: the flat-locked wear of orders 16–25 is stronger with the flexible
 /// wheelset (Model-I) than with the rigid one (Model-II), and that of orders 5–10 (P2, the
 /// sleeper support) stronger with the flexible rails. Measured (6-revolution pass, smooth
-/// track, Δt 1e-4 s): orders 16–25 Model-I 1.6× Model-II (1.3× with the former 100 Hz
-/// rail-velocity filter at 5e-5 s); orders 5–10 Model-II 1.03× Model-I. We assert
+/// track, Δt 1e-4 s, the wear's slip-zone sub-grid): orders 16–25 Model-I 1.50× Model-II
+/// (0.62 against 0.41 µm; 1.6× before the sub-grid, 1.3× with the former 100 Hz
+/// rail-velocity filter at 5e-5 s); orders 5–10 Model-II 1.07× Model-I. We assert
 /// the 16–25 ordering with a margin of 1.1 (half the measured excess: a model without the
 /// wheelset's flexibility in the contact, or with its modes far from 81/132 Hz, gives ≤ 1);
-/// the 5–10 ordering is printed, not asserted: its measured margin (3 %) is within what the
+/// the 5–10 ordering is printed, not asserted: its measured margin (3–7 %) is within what the
 /// lumped track's calibration can move.
 #[test]
 fn flexible_wheelset_grows_orders_16_to_25_more() {
@@ -92,13 +93,13 @@ fn growth_ratio(preset: &str, speed_kmh: f64) -> Vec<f64> {
 /// compared with those at 75 km/h (a) at the same passing frequency (order n·60/75,
 /// interpolated) and (b) at the same order (a fixed-wavelength mechanism). Measured
 /// (Model-I, smooth track, 6 revolutions; default step 1e-4 s at both speeds, the contacts
-/// of a rail solved together): correlation (a) 0.87, (b) 0.60; at 2.5e-5 s 0.86 and 0.64.
-/// (With each wheel's own compliance added to the implicit solve, tried and not kept, 1e-4 s
-/// gave 0.92 and 0.79: that variant's error at the default step, physics.md "Low speeds".)
-/// Asserted: (a) > 0.7 and (a) − (b) > 0.15 (measured gap 0.27; 0.22 at 2.5e-5 s). The maximum alone is not asserted: at 60 km/h two families grow at nearly the
-/// same rate, order 16 (67.9 Hz, the 67.3 Hz first torsion mode) at 2.96e-2 and orders
-/// 22–23 (~90–95 Hz) at 2.88e-2, and which of the two is the larger depends on the time
-/// step (order 22 at 2.5e-5 s); at 75 km/h orders 17–19 (90–101 Hz) lead.
+/// of a rail solved together, the wear's slip-zone sub-grid): correlation (a) 0.94, (b) 0.56.
+/// (Before the sub-grid, whose wear depended on the contact grid: 0.87 and 0.60, and 0.86 and
+/// 0.64 at 2.5e-5 s.) Asserted: (a) > 0.7 and (a) − (b) > 0.15 (measured gap 0.38). The
+/// maximum alone is not asserted: the fastest orders are now 23 (97.6 Hz) at 60 km/h and 18
+/// (95.5 Hz) at 75 km/h, but before the sub-grid two families grew at nearly the same rate
+/// at 60 km/h (order 16 at 67.9 Hz, near the 67.3 Hz first torsion, and orders 22–23) and
+/// which led depended on the time step.
 #[test]
 fn fastest_growing_high_order_follows_a_fixed_frequency() {
     let c = 3.927;
@@ -148,9 +149,9 @@ fn fastest_growing_high_order_follows_a_fixed_frequency() {
 
 /// The same finding as a growth rate: at 70 km/h the fastest growth of orders 16–25 with the
 /// flexible wheelset (Model-I) is far above the rigid wheelset's (Model-II), whose orders
-/// 18–25 do not grow at all on a smooth track. Measured: Model-I 3.3e-2 per iteration,
-/// Model-II 1.3e-2 (order 16, the tail of its low-order growth); asserted with a
-/// factor 1.5 (measured 2.6).
+/// 18–25 do not grow at all on a smooth track. Measured: Model-I 7.6e-2 per iteration,
+/// Model-II 2.3e-2 (3.3e-2 and 1.3e-2 before the wear's slip-zone sub-grid); asserted with a
+/// factor 1.5 (measured 3.3).
 #[test]
 fn flexible_wheelset_growth_rate_of_orders_16_to_25() {
     let g1 = growth_ratio("paper-flat-model-i", 70.0);
