@@ -250,6 +250,8 @@ impl Fastrip {
                 }
             }
         }
+        // the tractions are the strip theory's now, not the march's
+        f.strip_integrals = false;
         let (fx, fy, mz, adh) = f.totals();
         Ok(TangentialResult {
             fx_n: fx,

@@ -89,9 +89,12 @@ pub(crate) fn march(
         adhesion,
         slip_samples,
         profile,
+        strip_force,
         ..
     } = fields;
     slip_samples.reset(n_total, wear_substeps > 0);
+    strip_force.clear();
+    strip_force.resize(row_y_m.len(), [0.0; 5]);
     let sub = SubMarch {
         n: wear_substeps,
         inv_dx_n: wear_substeps as f64 / dx,
@@ -99,6 +102,7 @@ pub(crate) fn march(
         inv_l: [inv_l1, inv_l2],
         mu,
         eta,
+        phi,
         k2,
         refined,
         profile: *profile,
@@ -130,6 +134,11 @@ pub(crate) fn march(
         // refined steps continues from it (the element march's state in the slip zone is
         // clipped to the element-average bound, not the bound at the step's start)
         let mut fine: Option<(f64, f64)> = None;
+        // the strip's traction integrals ∫px, ∫py, ∫x·py, and for Eq. 12's wear number
+        // ∫|px| and ∫|py (η + φx)| dx: trapezoids between the march's points (exact for the
+        // linear traction of adhesion), the sub-grid's where it ran
+        let mut force = [0.0_f64; 5];
+        let (mut tpx, mut tpy, mut tx_prev) = (0.0_f64, 0.0_f64, x_lead);
         for i in (0..n).rev() {
             let x = xr[i];
             let (step, xs) = if refined {
@@ -176,10 +185,25 @@ pub(crate) fn march(
             };
             fine = if sub.n > 0 && (slips || prev_slip || over_point_bound) {
                 let u0 = fine.unwrap_or((uvx, uvy));
-                Some(sub.run(slip_samples, e0 + i, &sst, u0, x + step, x, wx))
+                Some(sub.run(slip_samples, e0 + i, &sst, u0, x + step, x, wx, &mut force))
             } else {
                 None
             };
+            let (cx, cy) = match fine {
+                Some((fx, fy)) => (fx * inv_l1, fy * inv_l2),
+                None => {
+                    let hh = (tx_prev - x).max(0.0);
+                    force[0] += 0.5 * (tpx + px) * hh;
+                    force[1] += 0.5 * (tpy + py) * hh;
+                    force[2] += 0.5 * (tx_prev * tpy + x * py) * hh;
+                    force[3] += 0.5 * (tpx.abs() + px.abs()) * hh;
+                    force[4] += 0.5
+                        * ((tpy * (eta + phi * tx_prev)).abs() + (py * (eta + phi * x)).abs())
+                        * hh;
+                    (px, py)
+                }
+            };
+            (tpx, tpy, tx_prev) = (cx, cy, x);
             prev_slip = slips || over_point_bound;
         }
         // the stretch from the trailing element to the trailing edge, where the bound falls
@@ -187,8 +211,16 @@ pub(crate) fn march(
         let x_trail = strip.x_centre_m - strip.half_length_m;
         if sub.n > 0 && xr[0] > x_trail {
             let u0 = fine.unwrap_or((ux, uy));
-            sub.run(slip_samples, e0, &sst, u0, xr[0], x_trail, wx);
+            sub.run(slip_samples, e0, &sst, u0, xr[0], x_trail, wx, &mut force);
+        } else if xr[0] > x_trail {
+            let hh = xr[0] - x_trail;
+            force[0] += 0.5 * tpx * hh;
+            force[1] += 0.5 * tpy * hh;
+            force[2] += 0.5 * xr[0] * tpy * hh;
+            force[3] += 0.5 * tpx.abs() * hh;
+            force[4] += 0.5 * (tpy * (eta + phi * xr[0])).abs() * hh;
         }
+        strip_force[j] = force;
     }
 }
 
@@ -202,6 +234,7 @@ struct SubMarch {
     inv_l: [f64; 2],
     mu: f64,
     eta: f64,
+    phi: f64,
     k2: f64,
     refined: bool,
     profile: crate::patch::BoundProfile,
@@ -241,6 +274,7 @@ impl SubMarch {
         x_hi: f64,
         x_lo: f64,
         wx: f64,
+        force: &mut [f64; 5],
     ) -> (f64, f64) {
         // within the strip: a strip shorter than one element has its element centre outside
         let c = st.half_length_m;
@@ -277,12 +311,25 @@ impl SubMarch {
                     st.kb * w.sqrt()
                 };
             let p2 = px * px + py * py;
-            if p2 > g * g {
+            let slips = p2 > g * g;
+            if slips {
                 let f = g / p2.sqrt();
                 px *= f;
                 py *= f;
                 ux = l1 * px;
                 uy = l2 * py;
+            }
+            // the traction integral over the sub-step (trapezoid)
+            let (tbx, tby) = (bx * il1, by * il2);
+            force[0] += 0.5 * (tbx + px) * h;
+            force[1] += 0.5 * (tby + py) * h;
+            force[2] += 0.5 * ((x + h) * tby + x * py) * h;
+            force[3] += 0.5 * (tbx.abs() + px.abs()) * h;
+            force[4] += 0.5
+                * ((tby * (self.eta + self.phi * (x + h))).abs()
+                    + (py * (self.eta + self.phi * x)).abs())
+                * h;
+            if slips {
                 let sx = (ux - bx + hwx) * inv_h;
                 let sy = (uy - by + hwy) * inv_h;
                 // the slip is the sub-step's central difference: pair it with the traction at
@@ -361,7 +408,14 @@ impl Fastsim {
             self.options.discretisation,
             self.options.wear_substeps,
         );
-        let (fx, fy, mz, adh) = self.fields.totals();
+        // the refined discretisation integrates the traction along each strip by trapezoids
+        // between the march's points and over the slip zone's sub-grid; CONTACT's sums the
+        // element values, as CONTACT does
+        let (mut fx, mut fy, mut mz, adh) = self.fields.totals();
+        self.fields.strip_integrals = self.options.discretisation == Discretisation::Refined;
+        if self.fields.strip_integrals {
+            (fx, fy, mz) = self.fields.strip_totals();
+        }
         Ok(TangentialResult {
             fx_n: fx,
             fy_n: fy,

@@ -278,6 +278,14 @@ pub struct ElementFields {
     pub slip_samples: SlipSamples,
     /// The analytic bound and pressure along the strips (for the sub-element samples).
     pub(crate) profile: BoundProfile,
+    /// Per strip: the FASTSIM march's traction integrals `[∫px, ∫py, ∫x py, ∫|px|,
+    /// ∫|py (η + φx)|] dx` (Pa·m, the last two for Eq. 12's wear number; see
+    /// [`ElementFields::strip_totals`]).
+    pub strip_force: Vec<[f64; 5]>,
+    /// True when `strip_force` holds the tractions' integrals (after FASTSIM's refined
+    /// march; FaStrip, which replaces the tractions, clears it): the forces and the wear
+    /// number use them instead of the element sums.
+    pub strip_integrals: bool,
     /// Cache of the last layout in units of (a_eq, p0_eq): a patch of the same normalised
     /// shape (every Hertz patch with the same strip count, whatever a, b and N) is rescaled
     /// instead of rebuilt.
@@ -683,6 +691,22 @@ impl ElementFields {
             v.resize(n, 0.0);
         }
         self.adhesion.resize(n, false);
+    }
+
+    /// Totals `(Fx, Fy, Mz)` of the FASTSIM march's strip integrals ([`Self::strip_force`]):
+    /// the traction integrated along each strip by trapezoids between the march's points
+    /// (exact for the linear traction of adhesion, where the element values are point values
+    /// at the grid centres, off-centre in the end elements) and over the slip zone's sub-grid.
+    /// On a tread patch at 20 elements along x they are within 0.1 % of the converged force
+    /// where the element sums are 1.6–3.4 % off (test `strip_integrals_converge_faster`).
+    pub fn strip_totals(&self) -> (f64, f64, f64) {
+        let (mut fx, mut fy, mut mz) = (0.0, 0.0, 0.0);
+        for (j, [a, b, c, _, _]) in self.strip_force.iter().enumerate() {
+            fx += a;
+            fy += b;
+            mz += c - self.row_y_m[j] * a;
+        }
+        (fx * self.dy_m, fy * self.dy_m, mz * self.dy_m)
     }
 
     /// Totals `(Fx, Fy, Mz, adhesion fraction)` of the current tractions.

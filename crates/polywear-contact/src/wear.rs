@@ -237,9 +237,11 @@ pub fn patch_wear(
             let (sx, sy) = (fields.sx[e], fields.sy[e]);
             let len = fields.len_m[e];
             let x = fields.x_m[e];
-            // Eq. 12–13: rigid slip
-            out.wear_number_n +=
-                ((px * (xi - phi * y)).abs() + (py * (eta + phi * x)).abs()) * len * dy;
+            // Eq. 12–13: rigid slip (from the march's strip integrals when there are)
+            if !fields.strip_integrals {
+                out.wear_number_n +=
+                    ((px * (xi - phi * y)).abs() + (py * (eta + phi * x)).abs()) * len * dy;
+            }
             // depth per passage of this element, m: over the slip samples of the element
             // where the march made them, else from the element values
             let dz = if fields.slip_samples.enabled {
@@ -262,6 +264,10 @@ pub fn patch_wear(
             depth += dz;
             // volume per metre rolled = Σ dz·dy (per element: depth × strip width per metre)
             mass_kg_per_m += dz * dy * density_kg_m3;
+        }
+        if fields.strip_integrals {
+            let [_, _, _, ax, ay] = fields.strip_force[j];
+            out.wear_number_n += ((xi - phi * y).abs() * ax + ay) * dy;
         }
         if let Some(v) = depth_profile_m.as_deref_mut() {
             v[j] = depth;

@@ -195,8 +195,9 @@ fn seed_fig10_lateral_creepage_fluctuation() {
     // wheelset (Model-I and -III) than with the rigid one (Model-II): the wheelset's modes
     // carry lateral tread motion (the flexible tread velocity Σψ_k q̇_k of seed Eq. 6 enters
     // the creepage), driven by the polygon's vertical input. Measured standard deviations
-    // I 4.71e-5, II 2.13e-5, III 3.36e-5 (Δt 1e-4 s, the rail's velocity unfiltered in the
-    // creepage, the contacts of a rail solved together in the implicit creep damping; with
+    // I 4.77e-5, II 2.16e-5, III 3.40e-5 (Δt 1e-4 s, the rail's velocity unfiltered in the
+    // creepage, the contacts of a rail solved together in the implicit creep damping, FASTSIM's
+    // forces from the strip integrals; with the element sums 4.71e-5, 2.13e-5, 3.36e-5; with
     // the rank-one correction: 4.70e-5, 3.92e-5, 6.51e-5, near-unstable high-frequency
     // content on the modal rails; with the former 100 Hz filter at 5e-5 s: 4.13e-5,
     // 1.80e-5, 2.08e-5 — the filter hid the rail's own lateral motion from the creepage).
