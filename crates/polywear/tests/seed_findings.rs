@@ -93,11 +93,12 @@ fn growth_ratio(preset: &str, speed_kmh: f64) -> Vec<f64> {
 /// compared with those at 75 km/h (a) at the same passing frequency (order n·60/75,
 /// interpolated) and (b) at the same order (a fixed-wavelength mechanism). Measured
 /// (Model-I, smooth track, 6 revolutions; default step 1e-4 s at both speeds, the contacts
-/// of a rail solved together, the wear's slip-zone sub-grid): correlation (a) 0.94, (b) 0.56.
+/// of a rail solved together, the wear's slip-zone sub-grid, FASTSIM's strip-integral forces):
+/// correlation (a) 0.94, (b) 0.57.
 /// (Before the sub-grid, whose wear depended on the contact grid: 0.87 and 0.60, and 0.86 and
 /// 0.64 at 2.5e-5 s.) Asserted: (a) > 0.7 and (a) − (b) > 0.15 (measured gap 0.38). The
-/// maximum alone is not asserted: the fastest orders are now 23 (97.6 Hz) at 60 km/h and 18
-/// (95.5 Hz) at 75 km/h, but before the sub-grid two families grew at nearly the same rate
+/// maximum alone is not asserted: the fastest orders are now 23 (97.6 Hz) at 60 km/h and 19
+/// (100.8 Hz) at 75 km/h, but before the sub-grid two families grew at nearly the same rate
 /// at 60 km/h (order 16 at 67.9 Hz, near the 67.3 Hz first torsion, and orders 22–23) and
 /// which led depended on the time step.
 #[test]
@@ -149,7 +150,7 @@ fn fastest_growing_high_order_follows_a_fixed_frequency() {
 
 /// The same finding as a growth rate: at 70 km/h the fastest growth of orders 16–25 with the
 /// flexible wheelset (Model-I) is far above the rigid wheelset's (Model-II), whose orders
-/// 18–25 do not grow at all on a smooth track. Measured: Model-I 7.6e-2 per iteration,
+/// 18–25 do not grow at all on a smooth track. Measured: Model-I 7.7e-2 per iteration,
 /// Model-II 2.3e-2 (3.3e-2 and 1.3e-2 before the wear's slip-zone sub-grid); asserted with a
 /// factor 1.5 (measured 3.3).
 #[test]
