@@ -156,13 +156,8 @@ pub(crate) fn march(
             let mut py = uy * inv_l2;
             let g = mu * br[i];
             let p2 = px * px + py * py;
-            let slips = p2 > g * g;
+            let slips = clip_to_bound(&mut px, &mut py, &mut ux, &mut uy, p2, g, [l1, l2]);
             if slips {
-                let f = g / p2.sqrt();
-                px *= f;
-                py *= f;
-                ux = l1 * px;
-                uy = l2 * py;
                 let inv_st = if step > 0.0 { 1.0 / step } else { 1.0 / dx };
                 sxr[i] = (ux - uvx + step * wx) * inv_st;
                 syr[i] = (uy - uvy + step * wy) * inv_st;
@@ -221,6 +216,30 @@ pub(crate) fn march(
             force[4] += 0.5 * (tpy * (eta + phi * xr[0])).abs() * hh;
         }
         strip_force[j] = force;
+    }
+}
+
+/// Coulomb's bound on one step's traction: where `|p|² = p2` exceeds `g²` the traction is
+/// scaled to `|p| = g` and the displacement `u = L p` follows it; returns whether it slips.
+#[inline(always)]
+fn clip_to_bound(
+    px: &mut f64,
+    py: &mut f64,
+    ux: &mut f64,
+    uy: &mut f64,
+    p2: f64,
+    g: f64,
+    [l1, l2]: [f64; 2],
+) -> bool {
+    if p2 > g * g {
+        let f = g / p2.sqrt();
+        *px *= f;
+        *py *= f;
+        *ux = l1 * *px;
+        *uy = l2 * *py;
+        true
+    } else {
+        false
     }
 }
 
@@ -311,14 +330,7 @@ impl SubMarch {
                     st.kb * w.sqrt()
                 };
             let p2 = px * px + py * py;
-            let slips = p2 > g * g;
-            if slips {
-                let f = g / p2.sqrt();
-                px *= f;
-                py *= f;
-                ux = l1 * px;
-                uy = l2 * py;
-            }
+            let slips = clip_to_bound(&mut px, &mut py, &mut ux, &mut uy, p2, g, [l1, l2]);
             // the traction integral over the sub-step (trapezoid)
             let (tbx, tby) = (bx * il1, by * il2);
             force[0] += 0.5 * (tbx + px) * h;

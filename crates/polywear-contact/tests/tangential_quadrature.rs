@@ -5,22 +5,16 @@
 //! is not released: at 20 elements along x the element sums were 1.6–3.4 % off the converged
 //! force on a tread patch at small creepage.
 
-use polywear_contact::fastsim::Fastsim;
-use polywear_contact::patch::{StripPatch, TangentialInput, TangentialOptions};
+mod common;
 
-fn input(creepage: [f64; 3]) -> TangentialInput {
-    TangentialInput {
-        creepage,
-        friction: 0.55,
-        shear_modulus_pa: 2.06e11 / (2.0 * 1.28),
-        poisson_ratio: 0.28,
-    }
-}
+use common::{tread_input as input, tread_patch};
+use polywear_contact::fastsim::Fastsim;
+use polywear_contact::patch::TangentialOptions;
 
 /// (Fx, Fy) of FASTSIM on the seed's tread patch (122 kN, a = 6.5 mm, b = 5.5 mm), and the
 /// element sums of the same solve.
 fn forces(creepage: [f64; 3], nx: usize) -> ([f64; 2], [f64; 2]) {
-    let patch = StripPatch::hertz(0.0065, 0.0055, 122_000.0, 15);
+    let patch = tread_patch();
     let mut s = Fastsim::new(TangentialOptions {
         elements_along_x: nx,
         ..TangentialOptions::default()

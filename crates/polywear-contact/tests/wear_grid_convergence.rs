@@ -6,23 +6,12 @@
 //! to the converged value, and check the sub-grid against the energy balance of the
 //! simplified theory.
 
+mod common;
+
+use common::{tread_input as input, tread_patch as patch};
 use polywear_contact::fastsim::Fastsim;
-use polywear_contact::patch::{StripPatch, TangentialInput, TangentialOptions};
+use polywear_contact::patch::TangentialOptions;
 use polywear_contact::wear::{patch_wear, UsfdParams, WearLaw, STEEL_DENSITY_KG_M3};
-
-/// A tread patch of the seed's locomotive: 122 kN, a = 6.5 mm, b = 5.5 mm, μ = 0.55, steel.
-fn input(creepage: [f64; 3]) -> TangentialInput {
-    TangentialInput {
-        creepage,
-        friction: 0.55,
-        shear_modulus_pa: 2.06e11 / (2.0 * 1.28),
-        poisson_ratio: 0.28,
-    }
-}
-
-fn patch() -> StripPatch {
-    StripPatch::hertz(0.0065, 0.0055, 122_000.0, 15)
-}
 
 /// USFD mass loss (µg/m) of the FASTSIM solution on `nx` elements along x.
 fn usfd_mass_loss(creepage: [f64; 3], nx: usize, substeps: usize) -> f64 {
