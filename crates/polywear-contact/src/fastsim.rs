@@ -423,11 +423,13 @@ impl Fastsim {
         // the refined discretisation integrates the traction along each strip by trapezoids
         // between the march's points and over the slip zone's sub-grid; CONTACT's sums the
         // element values, as CONTACT does
-        let (mut fx, mut fy, mut mz, adh) = self.fields.totals();
         self.fields.strip_integrals = self.options.discretisation == Discretisation::Refined;
-        if self.fields.strip_integrals {
-            (fx, fy, mz) = self.fields.strip_totals();
-        }
+        let (fx, fy, mz, adh) = if self.fields.strip_integrals {
+            let (fx, fy, mz) = self.fields.strip_totals();
+            (fx, fy, mz, self.fields.adhesion_fraction())
+        } else {
+            self.fields.totals()
+        };
         Ok(TangentialResult {
             fx_n: fx,
             fy_n: fy,

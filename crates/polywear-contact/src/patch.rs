@@ -709,6 +709,23 @@ impl ElementFields {
         (fx * self.dy_m, fy * self.dy_m, mz * self.dy_m)
     }
 
+    /// The adhesion area over the contact area (element lengths; the strips are of equal
+    /// width).
+    pub fn adhesion_fraction(&self) -> f64 {
+        let (mut adh, mut tot) = (0.0, 0.0);
+        for (w, a) in self.len_m.iter().zip(&self.adhesion) {
+            tot += w;
+            if *a {
+                adh += w;
+            }
+        }
+        if tot > 0.0 {
+            adh / tot
+        } else {
+            0.0
+        }
+    }
+
     /// Totals `(Fx, Fy, Mz, adhesion fraction)` of the current tractions.
     pub fn totals(&self) -> (f64, f64, f64, f64) {
         let (mut fx, mut fy, mut mz, mut adh, mut tot) = (0.0, 0.0, 0.0, 0.0, 0.0);
