@@ -15,6 +15,7 @@ use polywear_contact::kalker::{kalker_coefficients, KalkerCoefficients};
 use polywear_contact::params::{NormalModel, TangentialModel};
 use polywear_contact::patch::{
     StripPatch, TangentialInput, TangentialOptions, TangentialResult, TractionBound,
+    DEFAULT_WEAR_SUBSTEPS, MAX_WEAR_SUBSTEPS,
 };
 use polywear_contact::wear::{patch_wear, PatchWear, WearLaw, STEEL_DENSITY_KG_M3};
 use polywear_contact::wheel_rail::{solve_normal, WheelOnRailCase};
@@ -282,14 +283,14 @@ fn resolve(file: &str, text: &str, c: &Case) -> CliResult<Resolved> {
         }
     };
     let wear_substeps = match c.wear_substeps {
-        None => polywear_contact::patch::DEFAULT_WEAR_SUBSTEPS,
-        Some(m) if (0..=256).contains(&m) => m as usize,
+        None => DEFAULT_WEAR_SUBSTEPS,
+        Some(m) if (0..=MAX_WEAR_SUBSTEPS as i64).contains(&m) => m as usize,
         Some(m) => {
             return Err(bad(
                 file,
                 text,
                 "wear_substeps",
-                format!("{m}: allowed 0 ..= 256"),
+                format!("{m}: allowed 0 ..= {MAX_WEAR_SUBSTEPS}"),
             ))
         }
     };

@@ -106,6 +106,7 @@ pub(crate) fn march(
         k2,
         refined,
         profile: *profile,
+        parabolic: profile.parabolic,
     };
     for j in 0..row_y_m.len() {
         let y = row_y_m[j];
@@ -175,7 +176,7 @@ pub(crate) fn march(
             // over it is below its centre value.
             let end_element = i == 0 || i + 1 == n;
             let over_point_bound = sub.n > 0 && !slips && end_element && {
-                let gp = mu * sub.profile.at(strip, x).0;
+                let gp = mu * sst.bound(x, sub.parabolic).0;
                 p2 > gp * gp
             };
             fine = if sub.n > 0 && (slips || prev_slip || over_point_bound) {
@@ -188,13 +189,7 @@ pub(crate) fn march(
                 Some((fx, fy)) => (fx * inv_l1, fy * inv_l2),
                 None => {
                     let hh = (tx_prev - x).max(0.0);
-                    force[0] += 0.5 * (tpx + px) * hh;
-                    force[1] += 0.5 * (tpy + py) * hh;
-                    force[2] += 0.5 * (tx_prev * tpy + x * py) * hh;
-                    force[3] += 0.5 * (tpx.abs() + px.abs()) * hh;
-                    force[4] += 0.5
-                        * ((tpy * (eta + phi * tx_prev)).abs() + (py * (eta + phi * x)).abs())
-                        * hh;
+                    add_trapezoid(&mut force, (tx_prev, tpx, tpy), (x, px, py), hh, eta, phi);
                     (px, py)
                 }
             };
@@ -208,12 +203,16 @@ pub(crate) fn march(
             let u0 = fine.unwrap_or((ux, uy));
             sub.run(slip_samples, e0, &sst, u0, xr[0], x_trail, wx, &mut force);
         } else if xr[0] > x_trail {
+            // the traction falls to zero at the trailing edge
             let hh = xr[0] - x_trail;
-            force[0] += 0.5 * tpx * hh;
-            force[1] += 0.5 * tpy * hh;
-            force[2] += 0.5 * xr[0] * tpy * hh;
-            force[3] += 0.5 * tpx.abs() * hh;
-            force[4] += 0.5 * (tpy * (eta + phi * xr[0])).abs() * hh;
+            add_trapezoid(
+                &mut force,
+                (xr[0], tpx, tpy),
+                (x_trail, 0.0, 0.0),
+                hh,
+                eta,
+                phi,
+            );
         }
         strip_force[j] = force;
     }
@@ -256,7 +255,9 @@ struct SubMarch {
     phi: f64,
     k2: f64,
     refined: bool,
+    /// The bound of the grid build (its normalisation factors and shape).
     profile: crate::patch::BoundProfile,
+    parabolic: bool,
 }
 
 impl SubMarch {
@@ -310,7 +311,7 @@ impl SubMarch {
         let [il1, il2] = self.inv_l;
         let (mut ux, mut uy) = u0;
         let start = out.samples.len() as u32;
-        let parabolic = self.profile.parabolic;
+        let parabolic = self.parabolic;
         let xs_off = if self.refined { 0.5 * h } else { h / 6.0 };
         let (hwx, mu) = (h * wx, self.mu);
         for k in 1..=n {
@@ -321,26 +322,13 @@ impl SubMarch {
             ux -= hwx;
             uy -= hwy;
             let (mut px, mut py) = (ux * il1, uy * il2);
-            let u = (x - st.x_centre_m) * st.inv_c;
-            let w = (1.0 - u * u).max(0.0);
-            let g = mu
-                * if parabolic {
-                    st.kb * w
-                } else {
-                    st.kb * w.sqrt()
-                };
+            let (bound, w) = st.bound(x, parabolic);
+            let g = mu * bound;
             let p2 = px * px + py * py;
             let slips = clip_to_bound(&mut px, &mut py, &mut ux, &mut uy, p2, g, [l1, l2]);
-            // the traction integral over the sub-step (trapezoid)
+            // the traction integral over the sub-step
             let (tbx, tby) = (bx * il1, by * il2);
-            force[0] += 0.5 * (tbx + px) * h;
-            force[1] += 0.5 * (tby + py) * h;
-            force[2] += 0.5 * ((x + h) * tby + x * py) * h;
-            force[3] += 0.5 * (tbx.abs() + px.abs()) * h;
-            force[4] += 0.5
-                * ((tby * (self.eta + self.phi * (x + h))).abs()
-                    + (py * (self.eta + self.phi * x)).abs())
-                * h;
+            add_trapezoid(force, (x + h, tbx, tby), (x, px, py), h, self.eta, self.phi);
             if slips {
                 let sx = (ux - bx + hwx) * inv_h;
                 let sy = (uy - by + hwy) * inv_h;
@@ -375,6 +363,43 @@ struct SubStrip {
     inv_c: f64,
     kb: f64,
     kp: f64,
+}
+
+impl SubStrip {
+    /// The analytic bound/μ at `x` (Pa) and `w = 1 − u²`, `u = (x − x_c)/c`: `kb w`
+    /// (parabolic) or `kb √w` (pressure), as the grid build scaled them.
+    #[inline(always)]
+    fn bound(&self, x_m: f64, parabolic: bool) -> (f64, f64) {
+        let u = (x_m - self.x_centre_m) * self.inv_c;
+        let w = (1.0 - u * u).max(0.0);
+        (
+            if parabolic {
+                self.kb * w
+            } else {
+                self.kb * w.sqrt()
+            },
+            w,
+        )
+    }
+}
+
+/// Adds the trapezoid over `[b.0, a.0]` (length `h`) of the strip integrals `∫px, ∫py,
+/// ∫x·py, ∫|px|, ∫|py (η + φx)|` to `force`, from the tractions `(x, px, py)` at its ends.
+#[inline(always)]
+fn add_trapezoid(
+    force: &mut [f64; 5],
+    a: (f64, f64, f64),
+    b: (f64, f64, f64),
+    h: f64,
+    eta: f64,
+    phi: f64,
+) {
+    let ((xa, pxa, pya), (xb, pxb, pyb)) = (a, b);
+    force[0] += 0.5 * (pxa + pxb) * h;
+    force[1] += 0.5 * (pya + pyb) * h;
+    force[2] += 0.5 * (xa * pya + xb * pyb) * h;
+    force[3] += 0.5 * (pxa.abs() + pxb.abs()) * h;
+    force[4] += 0.5 * ((pya * (eta + phi * xa)).abs() + (pyb * (eta + phi * xb)).abs()) * h;
 }
 
 /// FASTSIM solver holding its element buffers (reused between calls: after the first call on

@@ -168,6 +168,9 @@ impl Default for TangentialOptions {
 /// Default [`TangentialOptions::wear_substeps`].
 pub const DEFAULT_WEAR_SUBSTEPS: usize = 4;
 
+/// Largest [`TangentialOptions::wear_substeps`] the scenario and case readers accept.
+pub const MAX_WEAR_SUBSTEPS: usize = 256;
+
 impl TangentialOptions {
     /// CONTACT's settings for the method (`fastsim`: parabolic bound; `fastrip`: elliptic
     /// bound), blended flexibilities, no normalisation, `n_x` elements along `2a`.
@@ -344,8 +347,8 @@ impl SlipSamples {
     }
 }
 
-/// The analytic traction bound and pressure of a strip at any x, as the grid build scaled
-/// them: bound `f_b (4/3)(p_j²/p0)(1 − u²)` (parabolic) or `f_b p_j √(1 − u²)` (pressure),
+/// What the grid build made of the analytic traction bound and pressure of a strip, for the
+/// wear sub-grid to evaluate them at any x: bound `f_b (4/3)(p_j²/p0)(1 − u²)` (parabolic) or `f_b p_j √(1 − u²)` (pressure),
 /// pressure `f_p p_j √(1 − u²)`, `u = (x − x_c)/c`, with the normalisation factors `f_b`, `f_p`
 /// (1 without [`TangentialOptions::normalise_bound`]).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -354,27 +357,6 @@ pub(crate) struct BoundProfile {
     pub p0_eq_pa: f64,
     pub bound_factor: f64,
     pub pressure_factor: f64,
-}
-
-impl BoundProfile {
-    /// `(bound/μ, pressure)` at `x` on `strip`, Pa.
-    #[inline]
-    pub fn at(&self, strip: &Strip, x_m: f64) -> (f64, f64) {
-        let c = strip.half_length_m;
-        if c <= 0.0 {
-            return (0.0, 0.0);
-        }
-        let u = (x_m - strip.x_centre_m) / c;
-        let w = (1.0 - u * u).max(0.0);
-        let p = strip.peak_pressure_pa;
-        let sh = w.sqrt();
-        let bound = if self.parabolic {
-            4.0 / 3.0 * p * p / self.p0_eq_pa * w
-        } else {
-            p * sh
-        };
-        (self.bound_factor * bound, self.pressure_factor * p * sh)
-    }
 }
 
 /// The normalised layout of the last build (see [`ElementFields::build`]).

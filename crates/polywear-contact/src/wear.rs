@@ -187,6 +187,32 @@ pub enum WearLaw {
     Archard(ArchardParams),
 }
 
+impl WearLaw {
+    /// Depth removed from a wheel point passing `len_m` of patch with the frictional power
+    /// density `|τ·s|` (Pa), the squared pressure (Pa²) and the squared local slip there, m.
+    /// USFD: `K(Tγ/A) Δx / ρ` (Tγ/A in N/mm², K µg/(m·mm²) = 1e-3 kg/(m·m²)); Archard:
+    /// `k p |s| Δx / H` (the squares keep the roots to this law).
+    pub fn depth_m(
+        &self,
+        power_density_pa: f64,
+        pressure_sq_pa2: f64,
+        slip_sq: f64,
+        len_m: f64,
+        density_kg_m3: f64,
+    ) -> f64 {
+        match self {
+            WearLaw::Usfd(p) => {
+                p.rate_ug_per_m_mm2(power_density_pa * 1e-6) * 1e-3 * len_m / density_kg_m3
+            }
+            WearLaw::Archard(p) => {
+                let (pr, s) = (pressure_sq_pa2.sqrt(), slip_sq.sqrt());
+                let k = p.coefficient(pr, s * p.rolling_speed_m_s);
+                k * pr * s * len_m / p.hardness_pa
+            }
+        }
+    }
+}
+
 impl Default for WearLaw {
     fn default() -> Self {
         WearLaw::Usfd(UsfdParams::default())
@@ -245,21 +271,24 @@ pub fn patch_wear(
             // depth per passage of this element, m: over the slip samples of the element
             // where the march made them, else from the element values
             let dz = if fields.slip_samples.enabled {
-                sampled_depth(&fields.slip_samples, e, law, density_kg_m3)
+                fields.slip_samples.of(e).iter().fold(0.0, |d, smp| {
+                    d + law.depth_m(
+                        smp.power_density_pa,
+                        smp.pressure_sq_pa2,
+                        smp.slip_sq,
+                        smp.len_m,
+                        density_kg_m3,
+                    )
+                })
             } else {
-                match law {
-                    WearLaw::Usfd(p) => {
-                        // Tγ/A in N/mm² (Pa · 1e-6); K µg/(m·mm²) = 1e-3 kg/(m·m²)
-                        let tg = (px * sx + py * sy).abs() * 1e-6;
-                        p.rate_ug_per_m_mm2(tg) * 1e-3 * len / density_kg_m3
-                    }
-                    WearLaw::Archard(p) => {
-                        let s = (sx * sx + sy * sy).sqrt();
-                        let pr = fields.pressure_pa[e];
-                        let k = p.coefficient(pr, s * p.rolling_speed_m_s);
-                        k * pr * s * len / p.hardness_pa
-                    }
-                }
+                let pr = fields.pressure_pa[e];
+                law.depth_m(
+                    (px * sx + py * sy).abs(),
+                    pr * pr,
+                    sx * sx + sy * sy,
+                    len,
+                    density_kg_m3,
+                )
             };
             depth += dz;
             // volume per metre rolled = Σ dz·dy (per element: depth × strip width per metre)
@@ -279,31 +308,6 @@ pub fn patch_wear(
     }
     out.mass_loss_ug_per_m = mass_kg_per_m * 1e9;
     out
-}
-
-/// The depth per passage removed over the slip samples of element `e`, m.
-fn sampled_depth(
-    samples: &crate::patch::SlipSamples,
-    e: usize,
-    law: &WearLaw,
-    density_kg_m3: f64,
-) -> f64 {
-    let mut dz = 0.0;
-    for smp in samples.of(e) {
-        let h = smp.len_m;
-        dz += match law {
-            WearLaw::Usfd(p) => {
-                let tg = smp.power_density_pa * 1e-6;
-                p.rate_ug_per_m_mm2(tg) * 1e-3 * h / density_kg_m3
-            }
-            WearLaw::Archard(p) => {
-                let (pr, s) = (smp.pressure_sq_pa2.sqrt(), smp.slip_sq.sqrt());
-                let kc = p.coefficient(pr, s * p.rolling_speed_m_s);
-                kc * pr * s * h / p.hardness_pa
-            }
-        };
-    }
-    dz
 }
 
 #[cfg(test)]

@@ -451,11 +451,11 @@ impl PassOptions {
         if self.strips < 3 {
             return Err(ParamError::new("strips", self.strips, ">= 3"));
         }
-        if self.wear_substeps > 256 {
+        if self.wear_substeps > polywear_contact::patch::MAX_WEAR_SUBSTEPS {
             return Err(ParamError::new(
                 "wear_substeps",
                 self.wear_substeps,
-                "0 ..= 256",
+                format!("0 ..= {}", polywear_contact::patch::MAX_WEAR_SUBSTEPS),
             ));
         }
         check_non_negative("rail_contact_height_m", self.rail_contact_height_m)?;

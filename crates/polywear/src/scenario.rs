@@ -337,11 +337,11 @@ impl ContactSection {
                 "4 ..= 200",
             ));
         }
-        if self.wear_substeps > 256 {
+        if self.wear_substeps > polywear_contact::patch::MAX_WEAR_SUBSTEPS {
             return Err(ParamError::new(
                 "wear_substeps",
                 self.wear_substeps,
-                "0 ..= 256",
+                format!("0 ..= {}", polywear_contact::patch::MAX_WEAR_SUBSTEPS),
             ));
         }
         Ok(())
