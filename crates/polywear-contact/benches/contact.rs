@@ -174,6 +174,24 @@ fn cpu_report() {
             );
         }
     }
+    // FaStrip (pressure bound, strip theory) on the same grid and creepage
+    let mut fr15 = Fastrip::new(TangentialOptions {
+        elements_along_x: 20,
+        ..TangentialOptions::default()
+    });
+    if let Some(us) = cpu_us_per_call(|| {
+        let r = fr15.solve(black_box(&patch15), black_box(&tread)).unwrap();
+        let w = patch_wear(
+            fr15.fields(),
+            tread.creepage,
+            &WearLaw::default(),
+            STEEL_DENSITY_KG_M3,
+            None,
+        );
+        black_box((r, w));
+    }) {
+        println!("CPU time: fastrip+usfd 20 x 15 strips, tread creepage: {us:.2} µs/eval");
+    }
     let patch30 = StripPatch::hertz(hz.a_m, hz.b_m, hz.normal_force_n, 30);
     let mut fr = Fastrip::new(TangentialOptions {
         elements_along_x: 30,

@@ -181,12 +181,16 @@ impl Fastrip {
             for e in e0..e1 {
                 let xl = f.x_m[e] - m_j;
                 let in_adh = xl > xb;
+                // the FASTSIM traction's direction, where the strip theory slips (computed
+                // only there: a square root and two divisions per element)
                 let (px, py) = (f.px_pa[e], f.py_pa[e]);
-                let pa = (px * px + py * py).sqrt();
-                let (dxn, dyn_) = if pa > 0.0 {
-                    (px / pa, py / pa)
-                } else {
-                    (st.kappa, st.lambda)
+                let direction = || {
+                    let pa = (px * px + py * py).sqrt();
+                    if pa > 0.0 {
+                        (px / pa, py / pa)
+                    } else {
+                        (st.kappa, st.lambda)
+                    }
                 };
                 if refined {
                     let len = f.len_m[e];
@@ -214,6 +218,7 @@ impl Fastrip {
                         let part = semi_ellipse_integral(a_j, 0.0, lo, slip_hi);
                         let frac = if whole > 0.0 { part / whole } else { 0.0 };
                         let gmag = mu * f.bound_pa[e] * frac * len;
+                        let (dxn, dyn_) = direction();
                         tx += gmag * dxn;
                         ty += gmag * dyn_;
                     }
@@ -224,9 +229,10 @@ impl Fastrip {
                     let (tx, ty) = st.point(xl);
                     f.px_pa[e] = tx;
                     f.py_pa[e] = ty;
-                } else if pa > 0.0 {
+                } else if (px * px + py * py).sqrt() > 0.0 {
                     // strip-theory slip zone: μ p_n in the FASTSIM direction
                     let gmag = mu * f.bound_pa[e];
+                    let (dxn, dyn_) = direction();
                     f.px_pa[e] = gmag * dxn;
                     f.py_pa[e] = gmag * dyn_;
                 }
@@ -237,14 +243,21 @@ impl Fastrip {
                 }
             }
             // the wear samples: no slip in the strip theory's adhesion zone; in its slip zone
-            // the traction μ p_n in the FASTSIM direction is the FASTSIM sample's own
+            // the traction μ p_n in the FASTSIM direction is the FASTSIM sample's own. A
+            // sample (the sub-step [x, x + len]) that straddles the zone's edge xb counts
+            // with the part of its length below xb: counted whole or not at all, the wear
+            // converged only to first order in the sub-step (2.9 % off at 10 elements on the
+            // tread patch, 1.4 % at 20)
             let ss = &mut f.slip_samples;
             if ss.enabled {
                 for e in e0..e1 {
                     for smp in ss.of_mut(e) {
-                        if smp.x_m - m_j > xb {
+                        let lo = smp.x_m - m_j;
+                        if lo >= xb {
                             smp.power_density_pa = 0.0;
                             smp.slip_sq = 0.0;
+                        } else if lo + smp.len_m > xb {
+                            smp.len_m = xb - lo;
                         }
                     }
                 }

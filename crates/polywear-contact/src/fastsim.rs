@@ -181,7 +181,16 @@ pub(crate) fn march(
             };
             fine = if sub.n > 0 && (slips || prev_slip || over_point_bound) {
                 let u0 = fine.unwrap_or((uvx, uvy));
-                Some(sub.run(slip_samples, e0 + i, &sst, u0, x + step, x, wx, &mut force))
+                Some(sub.run(
+                    slip_samples,
+                    e0 + i,
+                    &sst,
+                    u0,
+                    (x + step, x),
+                    wx,
+                    false,
+                    &mut force,
+                ))
             } else {
                 None
             };
@@ -201,7 +210,18 @@ pub(crate) fn march(
         let x_trail = strip.x_centre_m - strip.half_length_m;
         if sub.n > 0 && xr[0] > x_trail {
             let u0 = fine.unwrap_or((ux, uy));
-            sub.run(slip_samples, e0, &sst, u0, xr[0], x_trail, wx, &mut force);
+            // under the pressure bound (√ at the edge) the sub-steps are graded toward it
+            let graded = !sub.parabolic;
+            sub.run(
+                slip_samples,
+                e0,
+                &sst,
+                u0,
+                (xr[0], x_trail),
+                wx,
+                graded,
+                &mut force,
+            );
         } else if xr[0] > x_trail {
             // the traction falls to zero at the trailing edge
             let hh = xr[0] - x_trail;
@@ -283,6 +303,12 @@ impl SubMarch {
     /// March from `x_hi` (displacement `u0`) down to `x_lo` in equal steps (`n` per element
     /// length), pushing the slipping sub-steps as samples of element `e` (appended to its
     /// range, which must be the last one written); returns the displacement at `x_lo`.
+    ///
+    /// `graded`: `n` steps whatever the length, at `x = x_hi − (x_hi − x_lo)(1 − (1 − k/n)²)`,
+    /// shrinking toward `x_lo` (the trailing edge). Under the pressure bound `μ p ∝ √(x − x_lo)`
+    /// there, so the slip zone of a near-linear traction is `O(creepage²)` thin; in the
+    /// variable `t = 1 − √((x − x_lo)/span)` the bound is linear and equal steps in `t`
+    /// restore the second order of the uniform sub-grid under the parabolic bound.
     #[allow(clippy::too_many_arguments)]
     #[inline]
     fn run(
@@ -291,9 +317,9 @@ impl SubMarch {
         e: usize,
         st: &SubStrip,
         u0: (f64, f64),
-        x_hi: f64,
-        x_lo: f64,
+        (x_hi, x_lo): (f64, f64),
         wx: f64,
+        graded: bool,
         force: &mut [f64; 5],
     ) -> (f64, f64) {
         // within the strip: a strip shorter than one element has its element centre outside
@@ -304,18 +330,31 @@ impl SubMarch {
         if !(span > 0.0 && c > 0.0) {
             return u0;
         }
-        let n = ((span * self.inv_dx_n).ceil() as usize).clamp(2, self.n.max(2));
-        let h = span / n as f64;
-        let inv_h = n as f64 / span;
+        let n = if graded {
+            self.n.max(2)
+        } else {
+            ((span * self.inv_dx_n).ceil() as usize).clamp(2, self.n.max(2))
+        };
+        let (h_u, inv_h_u) = (span / n as f64, n as f64 / span);
         let [l1, l2] = self.l;
         let [il1, il2] = self.inv_l;
         let (mut ux, mut uy) = u0;
         let start = out.samples.len() as u32;
         let parabolic = self.parabolic;
-        let xs_off = if self.refined { 0.5 * h } else { h / 6.0 };
-        let (hwx, mu) = (h * wx, self.mu);
+        let mu = self.mu;
+        let mut x_prev = x_hi;
         for k in 1..=n {
-            let x = x_hi - k as f64 * h;
+            let (x, h, inv_h) = if graded {
+                let t = 1.0 - k as f64 / n as f64;
+                let x = if k == n { x_lo } else { x_lo + span * t * t };
+                let h = x_prev - x;
+                (x, h, 1.0 / h)
+            } else {
+                (x_hi - k as f64 * h_u, h_u, inv_h_u)
+            };
+            x_prev = x;
+            let xs_off = if self.refined { 0.5 * h } else { h / 6.0 };
+            let hwx = h * wx;
             let wy = self.eta + self.k2 * (x + xs_off);
             let (bx, by) = (ux, uy);
             let hwy = h * wy;
