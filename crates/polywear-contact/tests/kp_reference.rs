@@ -248,14 +248,19 @@ fn kp_yaw_check_11_8() {
 /// alone (independent patches, tolerance 1e-9 relative: the same arithmetic).
 #[test]
 fn kp_two_patches_are_independent() {
-    let make = |two: bool| {
+    // which dips: 0 the first alone, 1 the second alone, 2 both
+    let make = |dips: u8| {
         let mut g = GapSamples::with_capacity(1201);
         for k in 0..1201 {
             let s = -0.03 + 0.06 * k as f64 / 1200.0;
             let d1 = s * s / 0.6;
             let d2 = 20e-6 + (s - 0.02) * (s - 0.02) / 0.2;
             g.s_m.push(s);
-            g.gap_m.push(if two { d1.min(d2) } else { d1 });
+            g.gap_m.push(match dips {
+                0 => d1,
+                1 => d2,
+                _ => d1.min(d2),
+            });
             g.radius_m.push(0.46);
             g.axial_m.push(0.0);
             g.radius_slope.push(0.0);
@@ -264,16 +269,26 @@ fn kp_two_patches_are_independent() {
         g
     };
     let mut w = ws(KpVariant::Kp { epsilon: 0.55 }, 60);
-    let n2 = w
-        .solve_penetration(&make(true), 0.0, 80e-6, e_star())
-        .unwrap();
+    let n2 = w.solve_penetration(&make(2), 0.0, 80e-6, e_star()).unwrap();
     assert_eq!(w.patches().len(), 2);
     let (i0, i1) = (w.info()[0], w.info()[1]);
     assert!((i0.penetration_m - 80e-6).abs() < 1e-9 && (i1.penetration_m - 60e-6).abs() < 0.05e-6);
     let mut w1 = ws(KpVariant::Kp { epsilon: 0.55 }, 60);
     let n1 = w1
-        .solve_penetration(&make(false), 0.0, 80e-6, e_star())
+        .solve_penetration(&make(0), 0.0, 80e-6, e_star())
         .unwrap();
     assert!((i0.normal_force_n / n1 - 1.0).abs() < 1e-9);
+    // the second dip alone, at the penetration it had beside the first (the penetration is
+    // counted from the gap's own minimum)
+    let mut w2 = ws(KpVariant::Kp { epsilon: 0.55 }, 60);
+    let n1b = w2
+        .solve_penetration(&make(1), 0.0, i1.penetration_m, e_star())
+        .unwrap();
+    assert_eq!(w2.patches().len(), 1);
+    assert!(
+        (i1.normal_force_n / n1b - 1.0).abs() < 1e-9,
+        "{} vs {n1b}",
+        i1.normal_force_n
+    );
     assert!((n2 - i0.normal_force_n - i1.normal_force_n).abs() < 1e-6 * n2);
 }

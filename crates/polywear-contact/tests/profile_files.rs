@@ -54,7 +54,8 @@ fn profile_s1002_matches_mbench_point_file() {
 
 /// Section check values of parameters.md §3 (flange height 28 mm at y = −55 mm, −2.636 mm
 /// at the field end) and tangent/slope continuity of the analytic pieces (the section
-/// junctions are tangent in the standard: slope jumps below 1e-3).
+/// junctions are tangent in the standard: across each, the slope change over 0.1 mm equals
+/// the curvature integral within 6e-3, the grid's smearing of a curvature jump; below).
 #[test]
 fn profile_s1002_check_values_and_continuity() {
     let s = Profile::builtin("S1002").unwrap();
@@ -117,15 +118,12 @@ fn profile_rail_heads() {
         "{}",
         width_at(&r, -0.0143)
     );
+    // CHN60: symmetric, and 73 mm wide at the R13 / 1:20 tangent point. (The width at the
+    // tangent depth by bisection, as for 60E1, would find y = 36.5 mm by construction; the
+    // slopes on either side locate the tangent point instead: on the 1:20 side face beyond
+    // it the slope is −20, 0.2 mm inside it on the R13 arc it is far from −20.)
     let c = Profile::builtin("CHN60").unwrap();
     assert!((c.value_m(0.0365) - c.value_m(-0.0365)).abs() < 1e-12);
-    let zt = c.value_m(0.0365);
-    assert!(
-        (width_at(&c, zt) - 0.073).abs() < 2e-5,
-        "{}",
-        width_at(&c, zt)
-    );
-    // on the 1:20 side face beyond the tangent point the slope is −20
     assert!((c.eval(0.0367).slope + 20.0).abs() < 1e-6);
     assert!((c.eval(0.0363).slope + 20.0).abs() > 1.0);
     assert!(Profile::builtin("JM3").is_err());

@@ -86,10 +86,14 @@ fn ours(r: &Row, method: &str, compat: bool) -> ([f64; 3], f64) {
     ([res.fx_n, res.fy_n, res.mz_nm], res.adhesion_fraction)
 }
 
-/// Largest deviation over a file, in units of μN (forces) and μN·a (moment).
+/// Largest deviation over a file, in units of μN (forces) and μN·a (moment): from CONTACT's
+/// `method` column (force, moment) and from CONTACT's exact theory (force). Panics when the
+/// file has no row of `method` (a renamed column must not pass as "no deviation").
 fn compare(file: &str, method: &str, compat: bool, print: bool) -> (f64, f64, f64) {
     let rows = read(file);
     let (mut df, mut dm, mut dex) = (0.0_f64, 0.0_f64, 0.0_f64);
+    let n_rows = rows.iter().filter(|r| r.method == method).count();
+    assert!(n_rows > 0, "{file}: no row of method {method}");
     for r in rows.iter().filter(|r| r.method == method) {
         let (f, adh) = ours(r, method, compat);
         let s = r.mu * r.n;
@@ -122,21 +126,26 @@ const FILES: [&str; 2] = [
 /// CONTACT-compatible discretisation against CONTACT's `fastsim`, `fastsim_noblend`,
 /// `fastrip`, `fastrip_noblend` columns. The brief's tolerance is 2 % of μN; since the
 /// discretisation is CONTACT's own, the expected agreement is round-off of the printed
-/// 8 digits, so we also require 1e-4 μN (a real discrepancy in any step would show as > 1e-3).
+/// 8 digits, so we require 1e-4 μN for the forces and 1e-4 μN·a for the spin moment (a real
+/// discrepancy in any step would show as > 1e-3; measured ≤ 2.6e-8 and ≤ 3.7e-8).
 #[test]
 fn contact_creep_curves_same_settings() {
     for file in FILES {
         for method in ["fastsim", "fastsim_noblend", "fastrip", "fastrip_noblend"] {
             let (df, dm, dex) = compare(file, method, true, true);
             println!("SUMMARY {file} {method}: max dF/μN = {df:.3e}, max dMz/(μN a) = {dm:.3e}, max dev from exact = {dex:.3e}");
-            assert!(df < 0.02, "{file} {method}: {df}");
             assert!(df < 1e-4, "{file} {method}: {df}");
+            assert!(dm < 1e-4, "{file} {method}: moment {dm}");
         }
     }
 }
 
 /// Our default (refined) discretisation against CONTACT's same methods: it is a different
-/// discretisation of the same theory, so only the brief's 2 % of μN applies.
+/// discretisation of the same theory, so the brief's 2 % of μN applies, to the forces and to
+/// the spin moment in μN·a (measured ≤ 1.03 % and ≤ 0.68 %). Against CONTACT's exact theory
+/// the simplified theories deviate by themselves: CONTACT's own FASTSIM and FaStrip columns
+/// by up to 4.5 % of μN on these cases, ours by up to 4.7 %; held to 6 % (the theory's own
+/// error plus our discretisation's 1 %, rounded up): a guard against gross errors only.
 #[test]
 fn refined_creep_curves_within_two_percent_of_contact() {
     for file in FILES {
@@ -144,6 +153,8 @@ fn refined_creep_curves_within_two_percent_of_contact() {
             let (df, dm, dex) = compare(file, method, false, true);
             println!("SUMMARY-REFINED {file} {method}: max dF/μN = {df:.3e}, max dMz/(μN a) = {dm:.3e}, max dev from exact = {dex:.3e}");
             assert!(df < 0.02, "{file} {method}: {df}");
+            assert!(dm < 0.02, "{file} {method}: moment {dm}");
+            assert!(dex < 0.06, "{file} {method}: from the exact theory {dex}");
         }
     }
 }

@@ -2169,10 +2169,6 @@ mod tests {
         Box::new(ConicalContact::new(ConicalGeometry::default()).unwrap())
     }
 
-    /// The Nyquist check: a 300 Hz creepage (the top of the wear band) of 1e-4 at
-    /// Δt = 1e-4 s puts A/D ≈ 1e-3 into the check: no cycle; the same plus an alternating
-    /// 1e-5 (10 % of it): a cycle, amplitude recovered within 5 % (the sine leaks < 5e-7 into
-    /// A); a gap (loss of contact) restarts the window; a signal at round-off: never.
     /// The dense solve of the coupled implicit creep system: a 5 × 5 matrix of the form
     /// `I + c_a W C` (W a Gram matrix, so positive semi-definite, C ≥ 0 diagonal, with a
     /// zero entry as for a contact in full slip) and a known solution; the residual and the
@@ -2229,15 +2225,24 @@ mod tests {
         assert_eq!(creep_damping_saturation(0.0, 0.0, 7e4), 1.0);
     }
 
+    /// The Nyquist check. A 300 Hz creepage (the top of the wear band) of 1e-4 at Δt = 1e-4 s:
+    /// its alternating sum over a window leaks less than 5e-7 (computed here over every
+    /// window), below the reporting floor 1e-5, so no window is recorded at all. The same
+    /// plus an alternating 1e-5 (10 % of it), with a gap every 1000 samples: a cycle, its
+    /// amplitude recovered within 5 % (the leak is 5 % of it at most). The same signal with
+    /// a gap every 200 samples (shorter than the 256-sample window: every gap restarts the
+    /// window, so none fills): never a cycle. A signal at round-off scale: never.
     #[test]
     fn nyquist_monitor_separates_the_wear_band_from_a_limit_cycle() {
         let dt = 1e-4;
         let w = 2.0 * std::f64::consts::PI * 300.0;
         let mut band = NyquistMonitor::default();
         let mut cycle = NyquistMonitor::default();
+        let mut gaps = NyquistMonitor::default();
         let mut tiny = NyquistMonitor::default();
+        let sine = |k: usize| 1e-4 * (w * k as f64 * dt).sin();
         for k in 0..20000 {
-            let e = 1e-4 * (w * k as f64 * dt).sin();
+            let e = sine(k);
             let alt = if k % 2 == 0 { 1e-5 } else { -1e-5 };
             band.add(e);
             if k % 1000 == 500 {
@@ -2245,15 +2250,32 @@ mod tests {
             } else {
                 cycle.add(e + alt);
             }
+            if k % 200 == 0 {
+                gaps.break_sequence();
+            } else {
+                gaps.add(e + alt);
+            }
             tiny.add(1e-9 * (e * 1e4 + alt * 1e5));
         }
+        let n = NYQUIST_WINDOW as usize;
+        let leak = (0..20000 / n)
+            .map(|m| {
+                let s: f64 = (0..n)
+                    .map(|j| if j % 2 == 0 { 1.0 } else { -1.0 } * sine(1 + m * n + j))
+                    .sum();
+                s.abs() / n as f64
+            })
+            .fold(0.0, f64::max);
+        assert!(leak < 5e-7, "{leak}");
         assert!(band.limit_cycle().is_none(), "{:?}", band.worst);
-        assert!(band.worst.0 < 0.05, "{:?}", band.worst);
+        assert_eq!(band.worst, (0.0, 0.0), "nothing above the floor");
         let (ratio, amp) = cycle
             .limit_cycle()
             .expect("the alternating part is a cycle");
         assert!(ratio > 0.5, "{ratio}");
         assert!((amp / 1e-5 - 1.0).abs() < 0.05, "{amp}");
+        assert!(gaps.limit_cycle().is_none(), "{:?}", gaps.worst);
+        assert_eq!(gaps.worst, (0.0, 0.0));
         assert!(tiny.limit_cycle().is_none());
     }
 
@@ -2498,6 +2520,8 @@ mod tests {
         }
         let xi = obs.rec.column(0);
         let eta = obs.rec.column(1);
+        // every step of the pass recorded (record_every = 1): the maxima below are over it
+        assert_eq!(xi.len() as u64, s.steps);
         let xmax = xi.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         let emax = eta.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         println!("max |xi| {xmax:e}, max |eta| {emax:e}");
@@ -2789,12 +2813,13 @@ mod tests {
         // pair: the settled wheel loads equal the axle-load share within 2 % (as with
         // Hertz + FASTSIM in `coupled_profile_geometry_settles`: the normal model changes
         // the compression, not the equilibrium), no loss of contact, and the wear of wheel
-        // 1l is finite and ≥ 0; positive with FASTSIM, whose slip zone at the trailing edge
-        // exists at any creepage. With FaStrip on the Hertz patch it is zero (measured; on the
-        // KP patches it is not): at the 1e-6 creepages of a
-        // round wheel on a smooth track the strip-theory slip zone (width 2d ∝ creepage) is
-        // narrower than one element, and the wear uses zero slip in the adhesion zone by
-        // construction (fastrip module docs).
+        // 1l is positive with every pair: the slip zone at the trailing edge exists at any
+        // creepage and the wear sub-grid resolves it. FaStrip's wear is FASTSIM's samples in
+        // the strip theory's slip zone, which at these small creepages (width 2d ∝ creepage,
+        // against FASTSIM's O(creepage²)) holds all of them: it is FASTSIM's wear under the
+        // pressure bound instead of the parabolic one, so the two tangential models' wear
+        // agree within 15 % on the same normal model (measured: 4.4 % on the Hertz patch,
+        // 7.3 % with KP, 7.0 % with MKP-Yaw; tolerance about twice the largest).
         use polywear_contact::geometry::{ContactGeometryTable, WheelsetSetup};
         use polywear_contact::profile::Profile;
         let table = ContactGeometryTable::build(
@@ -2819,6 +2844,7 @@ mod tests {
                 }
             }
         }
+        let mut wear = Vec::new();
         for nm in [
             NormalModel::Hertz,
             NormalModel::KikPiotrowski,
@@ -2853,15 +2879,14 @@ mod tests {
                     }
                 }
                 assert_eq!(s.loss_of_contact_steps, 0, "{nm:?}+{tm:?}");
-                assert!(
-                    w.1 > 0 && w.0.is_finite() && w.0 >= 0.0,
-                    "{nm:?}+{tm:?}: {}",
-                    w.0
-                );
-                if tm == TangentialModel::Fastsim {
-                    assert!(w.0 > 0.0, "{nm:?}+{tm:?}: wear {}", w.0);
-                }
+                assert!(w.1 > 0 && w.0 > 0.0, "{nm:?}+{tm:?}: wear {}", w.0);
+                wear.push(w.0);
             }
+            let (fastsim, fastrip) = (wear[wear.len() - 2], wear[wear.len() - 1]);
+            assert!(
+                (fastrip / fastsim - 1.0).abs() < 0.15,
+                "{nm:?}: FaStrip wear {fastrip:e} against FASTSIM {fastsim:e} m"
+            );
         }
     }
 
@@ -2907,6 +2932,7 @@ mod tests {
         }
         assert_eq!(s.loss_of_contact_steps, 0);
         let eta = rec.column(0);
+        assert_eq!(eta.len() as u64, s.steps);
         let emax = eta.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         println!("profile geometry: max |eta| {emax:e}");
         assert!(emax < 1e-3);

@@ -1028,7 +1028,11 @@ mod tests {
             (best_f - fs).abs() <= 0.25,
             "peak at {best_f} Hz, expected {fs}"
         );
-        assert!(r.summary.sleeper_passing_amplitude_n > 10.0);
+        // its amplitude (measured 62.8 N, the ≈ 63 N of the smooth-run test above) within a
+        // factor of about two: a support that lost its discreteness would give nothing, one
+        // resonating at the sleeper-passing frequency far more
+        let amp = r.summary.sleeper_passing_amplitude_n;
+        assert!((30.0..130.0).contains(&amp), "{amp} N");
     }
 
     #[test]

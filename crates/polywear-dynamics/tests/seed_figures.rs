@@ -219,17 +219,28 @@ fn model_i_polygon_pass_in_equilibrium() {
     // N ∝ δ^1.5 with ≈ 20 kN rms on 120 kN shifts the mean by up to ≈ 1 %; a vehicle
     // drifting up or down, or a contact that pulls, would show more). Measured −0.12 …
     // −0.14 %. Contact is lost at a few steps (7 of 11310; 4 in Model-II and -III): the
-    // polygon is switched on at full amplitude at the start of the pass.
+    // polygon is switched on at full amplitude at the start of the pass. Asserted below
+    // 0.1 % of the steps in every model (a polygon that lifted the wheels regularly, or a
+    // contact that chattered, would lose it at least once per polygon wavelength: for the
+    // 20th order at 75 km/h one step in 94, 1 %).
     let [m1, _, _] = all_models();
     let s = &m1.summary;
     println!(
         "loss of contact steps {} of {}",
         s.loss_of_contact_steps, s.steps
     );
-    for m in [&all_models()[1], &all_models()[2]] {
+    for m in all_models() {
+        let sm = &m.summary;
         println!(
-            "other model: loss of contact steps {} of {}",
-            m.summary.loss_of_contact_steps, m.summary.steps
+            "loss of contact steps {} of {}",
+            sm.loss_of_contact_steps, sm.steps
+        );
+        assert!(sm.steps > 0);
+        assert!(
+            (sm.loss_of_contact_steps as f64) < 1e-3 * sm.steps as f64,
+            "{} of {} steps out of contact",
+            sm.loss_of_contact_steps,
+            sm.steps
         );
     }
     for (mean, settled) in s.mean_normal_force_n.iter().zip(&s.settled_wheel_loads_n) {

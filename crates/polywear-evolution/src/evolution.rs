@@ -432,6 +432,11 @@ mod tests {
         let h = (PI * (order * m) as f64 / N as f64).sin()
             / (m as f64 * (PI * order as f64 / N as f64).sin());
         let g = 1.0 + params.mileage_per_iteration_m() / C * beta * h;
+        assert_eq!(
+            obs.0.len(),
+            params.iterations,
+            "one observation per iteration"
+        );
         for (i, (s, _)) in obs.0.iter().enumerate() {
             let a = spectrum(&s.polygons[0], 40).unwrap().amplitude_um[order - 1] * 1e-6;
             let expect = a0 * g.powi(i as i32 + 1);
@@ -557,7 +562,12 @@ mod tests {
         };
         assert_eq!(bits(&full), bits(&resumed));
         assert_ne!(bits(&full), bits(&half));
-        // resuming a finished state does nothing; more iterations done than asked is an error
+        // resuming a finished state does nothing (no pass, the same bits); more iterations
+        // done than asked is an error
+        let mut p5 = mk();
+        let again = run_evolution(&params, full.clone(), &mut p5, &mut NoObserver).unwrap();
+        assert_eq!(p5.calls, 0);
+        assert_eq!(bits(&again), bits(&full));
         let mut p4 = mk();
         assert!(run_evolution(&half_params, full.clone(), &mut p4, &mut NoObserver).is_err());
     }

@@ -537,7 +537,24 @@ mod tests {
             assert!((lv[n - 1] - l).abs() < 1e-9);
         }
         assert!(lv[15] < -90.0 && lv[24] < -90.0);
+        // peak to peak between the analytic bounds of a sum of harmonics of amplitudes
+        // A_n = √2·10^(L_n/20) µm: at most 2 Σ A_n (all in phase), at least the rms
+        // √(Σ A_n²/2) (max − min ≥ max |x| ≥ rms for a zero-mean signal)
+        let amp: Vec<f64> = PAPER_FIGURE5_LEVELS_DB
+            .iter()
+            .map(|&(_, l)| std::f64::consts::SQRT_2 * 10f64.powf(l / 20.0))
+            .collect();
+        let upper = 2.0 * amp.iter().sum::<f64>();
+        let rms = (amp.iter().map(|a| a * a).sum::<f64>() / 2.0).sqrt();
         let pp = w.peak_to_peak_m() * 1e6;
-        assert!(pp > 100.0 && pp < 350.0, "{pp}");
+        assert!(
+            pp <= upper * (1.0 + 1e-9) && pp >= rms,
+            "{pp} not in [{rms}, {upper}]"
+        );
+        assert!(
+            (w.rms_m() * 1e6 / rms - 1.0).abs() < 1e-9,
+            "rms {}",
+            w.rms_m() * 1e6
+        );
     }
 }

@@ -136,17 +136,23 @@ fn fra_welch_psd_matches_formula() {
     }
 }
 
-/// Left/right combination: z_L − z_R is the cross-level and (z_L + z_R)/2 the profile.
+/// Left/right combination at the samples: z_L − z_R is the cross-level, (z_L + z_R)/2 the
+/// vertical profile, y_L − y_R the gauge and (y_L + y_R)/2 the alignment (round-off: the
+/// components are ~1e-3 m, so 1e-15 m is a few ulps).
 #[test]
 fn left_right_combination() {
     let irr = Irregularity::fra(4, 11, 1.524, 304.8, 0.025, 500.0).unwrap();
     let (dx, cl) = irr.component_samples(Component::CrossLevel).unwrap();
     let (_, g) = irr.component_samples(Component::Gauge).unwrap();
+    let (_, v) = irr.component_samples(Component::Vertical).unwrap();
+    let (_, al) = irr.component_samples(Component::Alignment).unwrap();
     for j in [0usize, 17, 999, 12345] {
         let x = j as f64 * dx;
         let (zl, yl) = irr.at(Side::Left, x);
         let (zr, yr) = irr.at(Side::Right, x);
         assert!(((zl - zr) - cl[j]).abs() < 1e-15);
         assert!(((yl - yr) - g[j]).abs() < 1e-15);
+        assert!((0.5 * (zl + zr) - v[j]).abs() < 1e-15, "{j}: profile");
+        assert!((0.5 * (yl + yr) - al[j]).abs() < 1e-15, "{j}: alignment");
     }
 }

@@ -9,8 +9,9 @@ use polywear::source::load_scenario;
 /// pass, measured at ~0.1 % of the mean radius loss. A spurious growth mechanism (wear that
 /// feeds on the wheel's own out-of-roundness without a physical cause) would grow the
 /// out-of-roundness geometrically; we demand that its rms stays below 1 % of the mean radius
-/// loss of the same wheel, and that the loss itself is a plausible tangent-track figure
-/// (1–100 µm per 2000 km).
+/// loss of the same wheel, and that the loss over the two iterations (4000 km) lies in a
+/// plausibility window of 1–100 µm (a sanity bound on the scale, not a validation of the
+/// wear rate, which the contact crate's `wear_usfd_archard.rs` and `wear_grid_convergence.rs` check).
 #[test]
 fn round_wheel_on_smooth_track_stays_round() {
     let o: Vec<String> = [

@@ -152,7 +152,8 @@ fn fastest_growing_high_order_follows_a_fixed_frequency() {
 /// flexible wheelset (Model-I) is far above the rigid wheelset's (Model-II), whose orders
 /// 18–25 do not grow at all on a smooth track. Measured: Model-I 7.7e-2 per iteration,
 /// Model-II 2.3e-2 (3.3e-2 and 1.3e-2 before the wear's slip-zone sub-grid); asserted with a
-/// factor 1.5 (measured 3.3).
+/// factor 1.5 (measured 3.3). Model-II's orders 18–25 decay: their largest rate is −1.1e-2
+/// (asserted < 0).
 #[test]
 fn flexible_wheelset_growth_rate_of_orders_16_to_25() {
     let g1 = growth_ratio("paper-flat-model-i", 70.0);
@@ -162,4 +163,6 @@ fn flexible_wheelset_growth_rate_of_orders_16_to_25() {
     eprintln!("fastest growth of orders 16-25 at 70 km/h: Model-I {m1:.2e}, Model-II {m2:.2e}");
     assert!(m1 > 0.0);
     assert!(m1 > 1.5 * m2, "Model-I {m1:.2e} vs Model-II {m2:.2e}");
+    let m2_18_25 = g2[17..25].iter().cloned().fold(f64::MIN, f64::max);
+    assert!(m2_18_25 < 0.0, "Model-II orders 18-25 grow: {m2_18_25:.2e}");
 }
