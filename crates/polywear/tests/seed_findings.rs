@@ -166,3 +166,25 @@ fn flexible_wheelset_growth_rate_of_orders_16_to_25() {
     let m2_18_25 = g2[17..25].iter().cloned().fold(f64::MIN, f64::max);
     assert!(m2_18_25 < 0.0, "Model-II orders 18-25 grow: {m2_18_25:.2e}");
 }
+
+/// Seed §3.3 (Figure 13): orders 16–25 evolve when the wheelset flexibility is included
+/// (Model-I and -III) and not with the rail's alone (Model-II). With both flexibilities
+/// (Model-III) the effect is weaker than on the lumped track (the modal rail's compliance in
+/// series with the wheelset's modes), but it remains: at 70 km/h on the smooth track
+/// Model-III's fastest rate over orders 18–21 is +2.0e-2 per iteration (order 18), Model-II's
+/// −1.1e-2 (all four decay), Model-I's +7.7e-2. Asserted: Model-III's is positive and above
+/// Model-II's by at least 1e-2 (measured 3.1e-2). On the class-5 track of the Figure 13 runs
+/// the irregularity-driven growth is larger than this difference (seed-figures.md).
+#[test]
+fn wheelset_flexibility_grows_orders_18_to_21_with_flexible_rails() {
+    let g2 = growth_ratio("paper-flat-model-ii", 70.0);
+    let g3 = growth_ratio("paper-flat-model-iii", 70.0);
+    let max = |g: &[f64]| g[17..21].iter().cloned().fold(f64::MIN, f64::max);
+    let (m2, m3) = (max(&g2), max(&g3));
+    eprintln!("fastest growth of orders 18-21 at 70 km/h: Model-II {m2:.2e}, Model-III {m3:.2e}");
+    assert!(m3 > 0.0, "Model-III orders 18-21 do not grow: {m3:.2e}");
+    assert!(
+        m3 > m2 + 1e-2,
+        "Model-III {m3:.2e} not above Model-II {m2:.2e}"
+    );
+}
