@@ -188,3 +188,23 @@ fn wheelset_flexibility_grows_orders_18_to_21_with_flexible_rails() {
         "Model-III {m3:.2e} not above Model-II {m2:.2e}"
     );
 }
+
+/// Seed §3.3: the 7th–8th orders (30–40 Hz at 70 km/h: the P2 resonance, 34 Hz here, and the
+/// sleeper passing) grow with the rail's flexibility (Model-II, -III) and not with the
+/// wheelset's alone (Model-I). One iteration at 70 km/h on the smooth track, fastest growth
+/// rate of orders 7–8: Model-I +8.2e-3 per iteration, Model-II +3.8e-2 (order 7), Model-III
+/// +1.3e-2 (order 8). Asserted: Model-II above twice Model-I (measured 4.7×), Model-III above
+/// Model-I (measured 1.6×).
+#[test]
+fn rail_flexibility_grows_orders_7_to_8() {
+    let max = |g: &[f64]| g[6..8].iter().cloned().fold(f64::MIN, f64::max);
+    let m1 = max(&growth_ratio("paper-flat-model-i", 70.0));
+    let m2 = max(&growth_ratio("paper-flat-model-ii", 70.0));
+    let m3 = max(&growth_ratio("paper-flat-model-iii", 70.0));
+    eprintln!("fastest growth of orders 7-8 at 70 km/h: I {m1:.2e}, II {m2:.2e}, III {m3:.2e}");
+    assert!(
+        m2 > 2.0 * m1 && m2 > 0.0,
+        "Model-II {m2:.2e} vs Model-I {m1:.2e}"
+    );
+    assert!(m3 > m1, "Model-III {m3:.2e} vs Model-I {m1:.2e}");
+}
