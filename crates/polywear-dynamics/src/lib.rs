@@ -31,20 +31,33 @@
 //! ([`hertz_table`]) instead of two ratio-equation solves per wheel and step.
 //!
 //! # Performance (single thread)
-//! Model-III polygon pass (above): 0.62 simulated s per wall s in session 2 (Δt = 5e-5 s,
-//! rail modes to 3 kHz, 100 Hz rail-velocity filter), 1.4 in session 4 (Δt = 1e-4 s with the
-//! implicit rail-head creep, 2 kHz, span count even and 7-smooth), 0.84 with the wear's
-//! slip-zone sub-grid (session 5; its sub-march is about 19 % of the profile and the point-bound
-//! checks of the element march a few per cent more). The README's main job (20 iterations, the
-//! reference pass on a second thread) 118 s → 41–49 s wall in session 4. Where the time went
-//! before the sub-grid (perf, Model-III, Hertz + FASTSIM): the modal track ≈ 35 % (its accelerations 8 %, the
-//! rail-point sums 7 % + the creep correction's projection 2.4 %, the load projections 5.7 %,
-//! the sleeper sine transforms ≈ 9 %, the sin tables 2.6 %), FASTSIM + element fields + wear
-//! ≈ 24 %, the contact geometry table (built once per system) ≈ 8 % of a 2.6 s pass, the
-//! integrator ≈ 4 %, the vehicle ≈ 3 %. The 5 simulated s per wall s of the issue are not
-//! reached; the next factors are structural: the beam spans the whole pass (≈ 100 m for a
-//! 12 m vehicle), and its 573 torsion modes (of 1206 per rail at 2 kHz) are the largest
-//! family.
+//! Simulated s per wall s, `polywear simulate paper-polygon-model-<m>` with 10 revolutions
+//! (settling included), best of three on a noisy 2-core machine (session 6):
+//!
+//! | model | Hertz + FASTSIM (default) | MKP-Yaw + FaStrip |
+//! | --- | --- | --- |
+//! | Model-I | 1.50 | 0.52 |
+//! | Model-II | 0.95 | 0.43 |
+//! | Model-III | 0.93 | 0.42 |
+//!
+//! History (Model-III, default contact): 0.62 in session 2 (Δt = 5e-5 s, rail modes to
+//! 3 kHz, 100 Hz rail-velocity filter), 1.4 in session 4 (Δt = 1e-4 s with the implicit
+//! rail-head creep, 2 kHz, span count even and 7-smooth), 0.84–0.93 with the wear's
+//! slip-zone sub-grid (session 5 on). A binary built with `-C target-cpu=native` is about
+//! 10 % faster with byte-identical results (user guide, Installation). Where the time goes
+//! (perf, Model-III polygon pass, default contact): FASTSIM ≈ 34 % (the sub-grid's march 14 %,
+//! the element march 13 %, the USFD wear 3 %, the grid rescale 1.5 %), the modal track ≈ 38 %
+//! (accelerations 7 %, rail-point sums 6.7 %, load projections 5.2 %, the sleeper sine
+//! transforms and their FFTs ≈ 8 %, the sin tables 2.8 %, the creep correction's projection
+//! 2.3 %), the integrator ≈ 4 %, the vehicle ≈ 2 %, writing `channels.csv` ≈ 3 %. On the
+//! seed's flat case with the class-5 track (the README's main job) the slip zones are larger
+//! and FASTSIM takes ≈ 50 % (sub-grid 23 %, element march 19 %). The sub-grid march is a chain
+//! of dependent square roots and divisions per strip; marching two strips in lockstep to
+//! overlap the chains gave no measurable gain (session 6) and was not kept. The 5 simulated s
+//! per wall s of the issue are not reached; the next factors are structural: the beam spans
+//! the whole pass (≈ 71 m for a 12 m vehicle), its 370 torsion modes (of 778 per rail at
+//! 2 kHz) are the largest family, and the contact's 15 × 20 grid with its slip-zone sub-grid
+//! costs ≈ 7 µs per wheel and step.
 //!
 //! The contact resonance in the time-step check uses the rail's vertical point mass measured
 //! on the track model at construction (`CoupledSystem::rail_point_mass_kg`: 39 kg on the
