@@ -55,9 +55,10 @@
 //! of dependent square roots and divisions per strip; marching two strips in lockstep to
 //! overlap the chains gave no measurable gain (session 6) and was not kept. The 5 simulated s
 //! per wall s of the issue are not reached; the next factors are structural: the beam spans
-//! the whole pass (≈ 71 m for a 12 m vehicle), its 370 torsion modes (of 778 per rail at
-//! 2 kHz) are the largest family, and the contact's 15 × 20 grid with its slip-zone sub-grid
-//! costs ≈ 7 µs per wheel and step.
+//! the whole pass (≈ 100 m for a 12 m vehicle with 54 m of settling and pass), at 2 kHz
+//! 10.9 modes per metre and rail of which the torsion family is the largest (5.2 per metre,
+//! against 3.1 lateral, 1.9 vertical, 0.8 longitudinal: 370 of 778 on 71.4 m), and the
+//! contact's 15 × 20 grid with its slip-zone sub-grid costs ≈ 7 µs per wheel and step.
 //!
 //! The contact resonance in the time-step check uses the rail's vertical point mass measured
 //! on the track model at construction (`CoupledSystem::rail_point_mass_kg`: 39 kg on the
