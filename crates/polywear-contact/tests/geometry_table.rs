@@ -214,12 +214,9 @@ fn geometry_sampled_gap() {
         .unwrap();
     let est = 0.5 * (gap.gap_m[k1] + gap.gap_m[km]) / 1e-6;
     assert!((est / b - 1.0).abs() < 0.02, "gap curvature {est} vs B {b}");
-    assert!(
-        table
-            .sample_gap(-0.003, 0.0, Side::Left, &g, Which::Second, 0.5e-3, &mut gap)
-            .is_err()
-            || g.second.is_some()
-    );
+    // the second contact point can be sampled exactly when the lookup has one
+    let second = table.sample_gap(-0.003, 0.0, Side::Left, &g, Which::Second, 0.5e-3, &mut gap);
+    assert_eq!(second.is_ok(), g.second.is_some(), "{second:?}");
 }
 
 /// The precomputed node gap (`gap_nearest`) is the exact sampled gap at that node: at a

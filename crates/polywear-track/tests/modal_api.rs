@@ -326,7 +326,15 @@ fn point_inverse_mass_is_the_projected_unit_load() {
                 Side::Left
             };
             let other = t.rail_point(&zero, &acc, 0, os, x);
-            assert_eq!(other.vy_m_s + other.vz_m_s + other.vx_m_s, 0.0);
+            assert_eq!(
+                [
+                    other.vx_m_s,
+                    other.vy_m_s,
+                    other.vz_m_s,
+                    other.roll_rate_rad_s
+                ],
+                [0.0; 4]
+            );
         }
     }
     // lumped: 1/m of the rail body's DOFs

@@ -61,19 +61,34 @@ fn split_over_equal_speeds_equals_the_single_speed() {
 }
 
 /// A distribution over two different speeds changes the result (each class really runs at
-/// its own speed).
+/// its own speed): the update differs from the single speed's by more than 1 % of the
+/// update itself (the wear per revolution changes with the speed through the creepages and
+/// the polygon's passing frequencies; round-off differences would be ~1e-9 of it).
 #[test]
 fn different_speeds_give_a_different_update() {
     let base = final_polygon(&[]);
     let mixed = final_polygon(&[
         "operation.speed_distribution=[{speed_kmh = 60.0, mileage_fraction = 0.5}, {speed_kmh = 75.0, mileage_fraction = 0.5}]",
     ]);
+    let init = {
+        let loaded = load_scenario("paper-flat-model-ii", &[]).unwrap();
+        initial_state(&loaded).unwrap().polygons[0]
+            .samples_m()
+            .to_vec()
+    };
+    let change: f64 = base
+        .iter()
+        .zip(&init)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
     let diff: f64 = base
         .iter()
         .zip(&mixed)
         .map(|(a, b)| (a - b).abs())
         .fold(0.0, f64::max);
-    assert!(diff > 1e-12, "no difference {diff:e}");
+    eprintln!("different speeds: diff {diff:e} against the update {change:e}");
+    assert!(change > 0.0, "the pass changed nothing");
+    assert!(diff > 1e-2 * change, "diff {diff:e} vs change {change:e}");
 }
 
 /// With the paired update every speed class is updated with its own k_i = m_i M / d_i, its
