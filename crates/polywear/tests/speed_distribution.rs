@@ -18,6 +18,22 @@ const LINEAR: &[&str] = &[
     "evolution.coherence_threshold=0",
 ];
 
+/// The preset's initial wheel 1l.
+fn initial_polygon() -> Vec<f64> {
+    let loaded = load_scenario("paper-flat-model-ii", &[]).unwrap();
+    initial_state(&loaded).unwrap().polygons[0]
+        .samples_m()
+        .to_vec()
+}
+
+/// Largest sample-wise difference, m.
+fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
+}
+
 fn final_polygon(extra: &[&str]) -> Vec<f64> {
     let mut o: Vec<String> = SHORT.iter().map(|s| s.to_string()).collect();
     o.extend(extra.iter().map(|s| s.to_string()));
@@ -40,23 +56,9 @@ fn split_over_equal_speeds_equals_the_single_speed() {
     let mut o = LINEAR.to_vec();
     o.push("operation.speed_distribution=[{speed_kmh = 70.0, mileage_fraction = 0.3}, {speed_kmh = 70.0, mileage_fraction = 0.7}]");
     let split = final_polygon(&o);
-    let init = {
-        let loaded = load_scenario("paper-flat-model-ii", &[]).unwrap();
-        initial_state(&loaded).unwrap().polygons[0]
-            .samples_m()
-            .to_vec()
-    };
-    let change: f64 = base
-        .iter()
-        .zip(&init)
-        .map(|(a, b)| (a - b).abs())
-        .fold(0.0, f64::max);
+    let change = max_abs_diff(&base, &initial_polygon());
     assert!(change > 0.0, "the pass changed nothing");
-    let diff: f64 = base
-        .iter()
-        .zip(&split)
-        .map(|(a, b)| (a - b).abs())
-        .fold(0.0, f64::max);
+    let diff = max_abs_diff(&base, &split);
     assert!(diff <= 1e-9 * change, "diff {diff:e} vs change {change:e}");
 }
 
@@ -70,22 +72,8 @@ fn different_speeds_give_a_different_update() {
     let mixed = final_polygon(&[
         "operation.speed_distribution=[{speed_kmh = 60.0, mileage_fraction = 0.5}, {speed_kmh = 75.0, mileage_fraction = 0.5}]",
     ]);
-    let init = {
-        let loaded = load_scenario("paper-flat-model-ii", &[]).unwrap();
-        initial_state(&loaded).unwrap().polygons[0]
-            .samples_m()
-            .to_vec()
-    };
-    let change: f64 = base
-        .iter()
-        .zip(&init)
-        .map(|(a, b)| (a - b).abs())
-        .fold(0.0, f64::max);
-    let diff: f64 = base
-        .iter()
-        .zip(&mixed)
-        .map(|(a, b)| (a - b).abs())
-        .fold(0.0, f64::max);
+    let change = max_abs_diff(&base, &initial_polygon());
+    let diff = max_abs_diff(&base, &mixed);
     eprintln!("different speeds: diff {diff:e} against the update {change:e}");
     assert!(change > 0.0, "the pass changed nothing");
     assert!(diff > 1e-2 * change, "diff {diff:e} vs change {change:e}");
