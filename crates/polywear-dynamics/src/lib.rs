@@ -43,8 +43,9 @@
 //! History (Model-III, default contact): 0.62 in session 2 (Δt = 5e-5 s, rail modes to
 //! 3 kHz, 100 Hz rail-velocity filter), 1.4 in session 4 (Δt = 1e-4 s with the implicit
 //! rail-head creep, 2 kHz, span count even and 7-smooth), 0.84–0.93 with the wear's
-//! slip-zone sub-grid (session 5 on). A binary built with `-C target-cpu=native` is about
-//! 10 % faster with byte-identical results (user guide, Installation). Where the time goes
+//! slip-zone sub-grid (session 5 on; 0.96 on a quiet machine in session 6). A binary built
+//! with `-C target-cpu=native` is about 11 % faster (1.07) with byte-identical results (user
+//! guide, Installation). Where the time goes
 //! (perf, Model-III polygon pass, default contact): FASTSIM ≈ 34 % (the sub-grid's march 14 %,
 //! the element march 13 %, the USFD wear 3 %, the grid rescale 1.5 %), the modal track ≈ 38 %
 //! (accelerations 7 %, rail-point sums 6.7 %, load projections 5.2 %, the sleeper sine
