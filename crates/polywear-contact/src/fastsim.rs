@@ -1,5 +1,5 @@
 //! Kalker's FASTSIM (simplified theory of rolling contact, VSD 11 (1982) 1–13) on a
-//! [`StripPatch`](crate::patch::StripPatch) grid.
+//! [`StripPatch`] grid.
 //!
 //! Surface displacement `u = L p` with three flexibilities (contact-models.md §1.5,
 //! CONTACT `simpflex`): `L1 = 8a/(3 C11 G)`, `L2 = 8a/(3 C22 G)`, `L3 = π a √(a/b)/(4 C23 G)`,

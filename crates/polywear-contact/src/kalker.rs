@@ -9,7 +9,7 @@
 //! 1.25 (the 1.15 of `usetab_table.f90` is a typo).
 //!
 //! C33 (spin moment) is not in CONTACT's table; the values used are Kalker's C33 column as
-//! recalled in parameters.md §6.1 (tag [C], unverified against Kalker 1990), interpolated the
+//! recalled in parameters.md §6.1 (tag \[C\], unverified against Kalker 1990), interpolated the
 //! same way; below g = 0.1 C33 is held at the g = 0.1 row (no asymptote is implemented).
 //! Linear theory: `Fx = −G c² C11 ξ`, `Fy = −G c² (C22 η + c C23 φ)`,
 //! `Mz = G c³ C23 η − G c⁴ C33 φ`, `c = √(ab)`.

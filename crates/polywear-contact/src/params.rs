@@ -72,9 +72,9 @@ pub struct ContactModelParams {
     /// of μN of the converged grid, large pure spin within 4.5 % (test
     /// `tangential_grid_convergence_for_dynamics`). Allowed 2..=400 each.
     pub grid: [usize; 2],
-    /// Young's modulus of wheel and rail, Pa. Default 2.06e11 [C] (Zhai).
+    /// Young's modulus of wheel and rail, Pa. Default 2.06e11 \[C\] (Zhai).
     pub young_modulus_pa: f64,
-    /// Poisson ratio of wheel and rail. Default 0.28 [C]. Allowed 0 < ν < 0.5.
+    /// Poisson ratio of wheel and rail. Default 0.28 \[C\]. Allowed 0 < ν < 0.5.
     pub poisson_ratio: f64,
     /// Wear law. Default USFD (R8T wheel steel, parameters.md §4).
     pub wear_law: crate::wear::WearLaw,

@@ -11,7 +11,7 @@
 //! * **Archard / KTH** (Jendel, Wear 253 (2002) 89–99): depth rate `k p |s| / H` per unit
 //!   rolled distance, with the dimensionless wear coefficient `k` from Jendel's map of
 //!   contact pressure and sliding velocity. Values used (Jendel 2002, Fig. 2, as reproduced
-//!   in later KTH papers, tag [C], not checked against the paper itself): `k = 300e-4` for
+//!   in later KTH papers, tag \[C\], not checked against the paper itself): `k = 300e-4` for
 //!   `p > 0.8 H` (seizure); otherwise `k = 5e-4` for sliding speed below 0.2 m/s (mild),
 //!   `35e-4` for 0.2–0.7 m/s (severe) and `5e-4` above 0.7 m/s; `H = 3.5 GPa` (the map
 //!   normalises the pressure with the hardness of the softer material).
@@ -42,17 +42,17 @@ pub enum UsfdDip {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct UsfdParams {
-    /// Mild-regime slope, µg/(m·mm²) per N/mm². Default 5.3 [V].
+    /// Mild-regime slope, µg/(m·mm²) per N/mm². Default 5.3 \[V\].
     pub k1_slope: f64,
-    /// Mild/severe boundary of Tγ/A, N/mm². Default 10.4 [V].
+    /// Mild/severe boundary of Tγ/A, N/mm². Default 10.4 \[V\].
     pub t1_n_per_mm2: f64,
-    /// Severe-regime rate, µg/(m·mm²). Default 55.0 [V].
+    /// Severe-regime rate, µg/(m·mm²). Default 55.0 \[V\].
     pub k2: f64,
-    /// Severe/catastrophic boundary, N/mm². Default 77.2 [V].
+    /// Severe/catastrophic boundary, N/mm². Default 77.2 \[V\].
     pub t2_n_per_mm2: f64,
-    /// Catastrophic slope. Default 61.9 [V].
+    /// Catastrophic slope. Default 61.9 \[V\].
     pub k3_slope: f64,
-    /// Catastrophic offset (subtracted). Default 4778.7 [V].
+    /// Catastrophic offset (subtracted). Default 4778.7 \[V\].
     pub k3_offset: f64,
     /// Treatment of the dip at 77.2 (default `clamp`).
     pub dip: UsfdDip,
@@ -110,21 +110,21 @@ impl UsfdParams {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct ArchardParams {
-    /// Hardness of the softer material, Pa. Default 3.5e9 [C].
+    /// Hardness of the softer material, Pa. Default 3.5e9 \[C\].
     pub hardness_pa: f64,
     /// Rolling speed, m/s (slip velocity = |s| V). Default 19.44 (70 km/h).
     pub rolling_speed_m_s: f64,
-    /// k for sliding speed below `v1_m_s` (p ≤ 0.8 H). Default 5e-4 [C].
+    /// k for sliding speed below `v1_m_s` (p ≤ 0.8 H). Default 5e-4 \[C\].
     pub k_mild: f64,
-    /// k for sliding speed between `v1_m_s` and `v2_m_s`. Default 35e-4 [C].
+    /// k for sliding speed between `v1_m_s` and `v2_m_s`. Default 35e-4 \[C\].
     pub k_severe: f64,
-    /// k above `v2_m_s`. Default 5e-4 [C].
+    /// k above `v2_m_s`. Default 5e-4 \[C\].
     pub k_high_speed: f64,
-    /// k for p > 0.8 H (seizure). Default 300e-4 [C].
+    /// k for p > 0.8 H (seizure). Default 300e-4 \[C\].
     pub k_seizure: f64,
-    /// Velocity boundary mild/severe, m/s. Default 0.2 [C].
+    /// Velocity boundary mild/severe, m/s. Default 0.2 \[C\].
     pub v1_m_s: f64,
-    /// Velocity boundary severe/high-speed, m/s. Default 0.7 [C].
+    /// Velocity boundary severe/high-speed, m/s. Default 0.7 \[C\].
     pub v2_m_s: f64,
 }
 

@@ -160,7 +160,7 @@ impl<R> EvolutionObserver<R> for NoObserver {
 /// Run the evolution from `state` until `params.iterations` are done.
 ///
 /// Each iteration: `pass` on the current polygons → per wheel `k = mileage / simulated
-/// distance`, [`apply_update`] (Eq. 10) → new state → `observer.iteration_done`. Resuming is
+/// distance`, [`apply_update`](crate::update::apply_update) (Eq. 10) → new state → `observer.iteration_done`. Resuming is
 /// calling this again with the last state the observer saw: the result is bit-identical to an
 /// uninterrupted run when the pass is deterministic.
 ///

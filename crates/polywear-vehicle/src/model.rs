@@ -139,7 +139,7 @@ pub struct WheelSupport {
 
 impl Default for WheelSupport {
     /// 1e8 N/m vertically (a ballasted track per wheel, parameters.md §9), 1e7 N/m
-    /// horizontally, 4e6 N m/rad on the spin (≈ 1e7 N/m × r₀²) [E].
+    /// horizontally, 4e6 N m/rad on the spin (≈ 1e7 N/m × r₀²) \[E\].
     fn default() -> Self {
         WheelSupport {
             vertical_n_per_m: 1e8,
@@ -783,9 +783,9 @@ impl VehicleModel {
         }
     }
 
-    /// Add to `out` (length `n_dof`) the generalized forces of a force `force` [N] and a
+    /// Add to `out` (length `n_dof`) the generalized forces of a force `force` \[N\] and a
     /// moment `moment` [N m] (track frame) acting on wheelset `wheelset` at the point
-    /// `point` displaced by `position_offset` [m] (e.g. the actual contact point relative
+    /// `point` displaced by `position_offset` \[m\] (e.g. the actual contact point relative
     /// to the nominal one). Rigid part: force on x, y, z, moment `M + r × F` on roll,
     /// spin, yaw with r from the wheelset centre; flexible part:
     /// `f_k += ψ_k(P)·F + ψ_k^rot(P)·(M + o × F)` (the offset o moves rigidly with the

@@ -2,8 +2,8 @@
 //!
 //! Every default comes from `reference/parameters.md` §1.2 (locomotive) and §8
 //! (wheelset); the tag in brackets says how far it can be trusted:
-//! **[V]** verified in a public source, **[C]** literature value not checked against
-//! the source, **[D]** derived, **[E]** engineering estimate.
+//! **\[V\]** verified in a public source, **\[C\]** literature value not checked against
+//! the source, **\[D\]** derived, **\[E\]** engineering estimate.
 
 use polywear_common::{check_non_negative, check_positive, check_range, ParamError};
 use serde::{Deserialize, Serialize};
@@ -101,42 +101,42 @@ impl SpringDamperParams {
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields, default)]
 pub struct LocomotiveGeometry {
-    /// Semi-distance of the bogie centres l_c, m. Default 4.5 (HXD1, 9.0 m) [V].
+    /// Semi-distance of the bogie centres l_c, m. Default 4.5 (HXD1, 9.0 m) \[V\].
     /// Allowed 1 ..= 15.
     pub bogie_semi_distance_m: f64,
-    /// Semi-wheelbase of a bogie l_t, m. Default 1.4 (HXD1, 2.8 m) [V]. Allowed 0.5 ..= 3.
+    /// Semi-wheelbase of a bogie l_t, m. Default 1.4 (HXD1, 2.8 m) \[V\]. Allowed 0.5 ..= 3.
     pub semi_wheelbase_m: f64,
     /// Lateral semi-span of the primary springs d_p (axle-box springs over the
-    /// journals), m. Default 1.0 [E]. Allowed 0.5 ..= 1.5.
+    /// journals), m. Default 1.0 \[E\]. Allowed 0.5 ..= 1.5.
     pub primary_lateral_semi_span_m: f64,
-    /// Lateral semi-span of the secondary springs d_s, m. Default 1.0 [E]. Allowed 0.3 ..= 1.6.
+    /// Lateral semi-span of the secondary springs d_s, m. Default 1.0 \[E\]. Allowed 0.3 ..= 1.6.
     pub secondary_lateral_semi_span_m: f64,
     /// Longitudinal semi-span of the two flexicoil springs on one side of a bogie
-    /// (4 per bogie), m. Default 0.5 [E]. Allowed 0 ..= 2.
+    /// (4 per bogie), m. Default 0.5 \[E\]. Allowed 0 ..= 2.
     pub secondary_longitudinal_semi_span_m: f64,
-    /// Height of the secondary springs' acting point above the rail, m. Default 1.2 [E].
+    /// Height of the secondary springs' acting point above the rail, m. Default 1.2 \[E\].
     /// Allowed 0.5 ..= 2.5.
     pub secondary_height_m: f64,
-    /// Height of the carbody centre of gravity above the rail, m. Default 1.8 [E].
+    /// Height of the carbody centre of gravity above the rail, m. Default 1.8 \[E\].
     /// Allowed 0.8 ..= 3.
     pub carbody_cg_height_m: f64,
-    /// Height of the bogie-frame centre of gravity above the rail, m. Default 0.8 [E].
+    /// Height of the bogie-frame centre of gravity above the rail, m. Default 0.8 \[E\].
     /// Allowed 0.5 ..= 1.5.
     pub bogie_cg_height_m: f64,
-    /// Height of the (low-position) traction rod above the rail, m. Default 0.5 [E].
+    /// Height of the (low-position) traction rod above the rail, m. Default 0.5 \[E\].
     /// Allowed 0.2 ..= 1.5.
     pub traction_rod_height_m: f64,
     /// Length of the traction rod between its bushings, m (the rod runs from the bogie
-    /// centre towards the vehicle centre). Default 1.2 [E]. Allowed 0.3 ..= 3.
+    /// centre towards the vehicle centre). Default 1.2 \[E\]. Allowed 0.3 ..= 3.
     pub traction_rod_length_m: f64,
     /// Longitudinal distance from the axle to the traction motor's centre of gravity
-    /// (towards the bogie centre), m. Default 0.45 [E]. Allowed 0.1 ..= 1.2.
+    /// (towards the bogie centre), m. Default 0.45 \[E\]. Allowed 0.1 ..= 1.2.
     pub motor_cg_offset_m: f64,
     /// Longitudinal distance from the axle to the motor's nose suspender, m (towards the
-    /// bogie centre). Default 0.9 [E]. Allowed 0.2 ..= 1.4 and > `motor_cg_offset_m`.
+    /// bogie centre). Default 0.9 \[E\]. Allowed 0.2 ..= 1.4 and > `motor_cg_offset_m`.
     pub motor_nose_offset_m: f64,
     /// Lateral semi-span of the two axle-hung bearings of a motor about the gear seat, m.
-    /// Default 0.3 [E]. Allowed 0.05 ..= 0.6.
+    /// Default 0.3 \[E\]. Allowed 0.05 ..= 0.6.
     pub motor_bearing_semi_span_m: f64,
 }
 
@@ -267,11 +267,11 @@ impl LocomotiveGeometry {
 pub struct WagonParams {
     /// Number of wagons, default 0 (the seed's runs have none). Allowed 0 ..= 500.
     pub count: usize,
-    /// Mass of one wagon, kg. Default 100 000 (4 axles at 25 t) [E]. Allowed 1e3 ..= 2e5.
+    /// Mass of one wagon, kg. Default 100 000 (4 axles at 25 t) \[E\]. Allowed 1e3 ..= 2e5.
     pub mass_kg: f64,
-    /// Coupler (draft gear) stiffness, N/m. Default 2e7 [E]. Allowed 1e5 ..= 1e10.
+    /// Coupler (draft gear) stiffness, N/m. Default 2e7 \[E\]. Allowed 1e5 ..= 1e10.
     pub coupler_stiffness_n_per_m: f64,
-    /// Coupler damping, N s/m. Default 1e5 [E]. Allowed 0 ..= 1e8.
+    /// Coupler damping, N s/m. Default 1e5 \[E\]. Allowed 0 ..= 1e8.
     pub coupler_damping_ns_per_m: f64,
 }
 
@@ -289,39 +289,39 @@ impl Default for WagonParams {
 /// Locomotive parameters: scenario section `[vehicle]`.
 ///
 /// Defaults: the 100 t Bo-Bo (25 t axle load, HXD1/HXD2 type) of
-/// `reference/parameters.md` §1.2. Masses, inertias and stiffnesses there are **[E]**
+/// `reference/parameters.md` §1.2. Masses, inertias and stiffnesses there are **\[E\]**
 /// (engineering estimates: the HXD values are not public); the geometry (bogie
-/// distance, wheelbase) is **[V]**.
+/// distance, wheelbase) is **\[V\]**.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields, default)]
 pub struct LocomotiveParams {
-    /// Carbody incl. equipment and ballast: 65 000 kg, inertias (1.2e5, 2.2e6, 2.1e6) kg m² [E].
+    /// Carbody incl. equipment and ballast: 65 000 kg, inertias (1.2e5, 2.2e6, 2.1e6) kg m² \[E\].
     pub carbody: RigidBodyParams,
-    /// One bogie frame (2): 6 000 kg, (3.5e3, 6.0e3, 9.0e3) kg m² [E].
+    /// One bogie frame (2): 6 000 kg, (3.5e3, 6.0e3, 9.0e3) kg m² \[E\].
     pub bogie: RigidBodyParams,
-    /// One wheelset incl. gear wheel (4): 2 800 kg, (1.3e3, 2.4e2 spin, 1.3e3) kg m² [E].
+    /// One wheelset incl. gear wheel (4): 2 800 kg, (1.3e3, 2.4e2 spin, 1.3e3) kg m² \[E\].
     pub wheelset: RigidBodyParams,
-    /// One traction motor with gearbox (4): 2 500 kg, (3e2, 3e2, 3e2) kg m² [E].
+    /// One traction motor with gearbox (4): 2 500 kg, (3e2, 3e2, 3e2) kg m² \[E\].
     pub motor: RigidBodyParams,
-    /// One traction rod (2), a light link body: 80 kg, (0.5, 10, 10) kg m² [E].
+    /// One traction rod (2), a light link body: 80 kg, (0.5, 10, 10) kg m² \[E\].
     pub traction_rod: RigidBodyParams,
     /// Primary suspension, per axle box (8): k = (15e6, 5e6, 1.4e6) N/m,
-    /// c = (0, 0, 30e3) N s/m (vertical damper, 20–40e3) [E].
+    /// c = (0, 0, 30e3) N s/m (vertical damper, 20–40e3) \[E\].
     pub primary: SpringDamperParams,
     /// Secondary suspension, per flexicoil spring (4 per bogie): k = (0.15e6, 0.15e6,
-    /// 0.7e6) N/m, c = (0, 40e3, 40e3) N s/m [E].
+    /// 0.7e6) N/m, c = (0, 40e3, 40e3) N s/m \[E\].
     pub secondary: SpringDamperParams,
     /// Bushing at each end of a traction rod (two in series): k = (20e6, 20e6, 20e6) N/m,
-    /// so the rod's axial stiffness is 10e6 N/m (parameters.md: 10e6, range 5–25e6) [E];
-    /// c = (2e3, 2e3, 2e3) N s/m [E] (rubber loss).
+    /// so the rod's axial stiffness is 10e6 N/m (parameters.md: 10e6, range 5–25e6) \[E\];
+    /// c = (2e3, 2e3, 2e3) N s/m \[E\] (rubber loss).
     pub traction_rod_bushing: SpringDamperParams,
-    /// Torsional stiffness of each rod bushing about the rod axis, N m/rad. Default 1e4 [E];
+    /// Torsional stiffness of each rod bushing about the rod axis, N m/rad. Default 1e4 \[E\];
     /// it only keeps the rod's own roll from being free. Allowed 1 ..= 1e8.
     pub traction_rod_bushing_torsion_nm_per_rad: f64,
     /// Motor nose suspender (hanger) to the bogie frame, one per motor:
-    /// k = (0, 0, 6e6) N/m, c = (0, 0, 15e3) N s/m [E].
+    /// k = (0, 0, 6e6) N/m, c = (0, 0, 15e3) N s/m \[E\].
     pub motor_nose: SpringDamperParams,
-    /// Each of the two axle-hung bearings of a motor: k = (1e9, 1e9, 1e9) N/m, no damping [E].
+    /// Each of the two axle-hung bearings of a motor: k = (1e9, 1e9, 1e9) N/m, no damping \[E\].
     pub motor_bearing: SpringDamperParams,
     /// Geometry.
     pub geometry: LocomotiveGeometry,
@@ -434,17 +434,17 @@ impl LocomotiveParams {
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields, default)]
 pub struct WheelsetParams {
-    /// Nominal wheel circumference, m. Default 3.927 (1.25 m wheel, HXD1) [V]; the nominal
+    /// Nominal wheel circumference, m. Default 3.927 (1.25 m wheel, HXD1) \[V\]; the nominal
     /// rolling radius is `circumference_m / 2π`. Allowed 2.0 ..= 4.5.
     pub circumference_m: f64,
-    /// Semi-distance of the nominal rolling circles b, m. Default 0.7465 (1 493 mm) [C].
+    /// Semi-distance of the nominal rolling circles b, m. Default 0.7465 (1 493 mm) \[C\].
     /// Allowed 0.5 ..= 1.0.
     pub rolling_circle_semi_distance_m: f64,
     /// Lateral position of the journal centres (primary springs act there), m.
-    /// Default 1.0 [E]. Allowed 0.6 ..= 1.5.
+    /// Default 1.0 \[E\]. Allowed 0.6 ..= 1.5.
     pub journal_semi_distance_m: f64,
     /// Lateral position of the gear seat (motor axle-hung bearings act about it), m,
-    /// positive to the left. Default 0.40 [E]. Allowed −0.7 ..= 0.7.
+    /// positive to the left. Default 0.40 \[E\]. Allowed −0.7 ..= 0.7.
     pub gear_position_m: f64,
     /// Optional modal file (CONTRACT.md format) to use instead of the built-in FE model.
     pub modes_file: Option<String>,

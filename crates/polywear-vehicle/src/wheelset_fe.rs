@@ -24,7 +24,7 @@
 //! The HXD-class geometry is not public. Two parameters were **calibrated** so that the
 //! built-in default reproduces the seed's measured modes: the mid-axle diameter (first
 //! bending, 81.0 Hz) and the web axial stiffness (symmetric umbrella / disc lateral
-//! bending, 132.5 Hz); everything else is a physical estimate [E] of an HXD-class
+//! bending, 132.5 Hz); everything else is a physical estimate \[E\] of an HXD-class
 //! wheelset (wheel seat 0.25 m, journals 0.18 m, 1.25 m wheels). [`calibrate`] is the
 //! routine that found them; the tests check the two frequencies and properties the
 //! calibration does not touch (total mass, mass normalisation, symmetry, convergence,
@@ -53,24 +53,24 @@ use crate::params::WheelsetParams;
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields, default)]
 pub struct WheelsetFeParams {
-    /// Young's modulus of steel, Pa. Default 2.1e11 [C]. Allowed 1e11 ..= 3e11.
+    /// Young's modulus of steel, Pa. Default 2.1e11 \[C\]. Allowed 1e11 ..= 3e11.
     pub young_modulus_pa: f64,
-    /// Poisson's ratio. Default 0.3 [C]. Allowed 0.2 ..= 0.35.
+    /// Poisson's ratio. Default 0.3 \[C\]. Allowed 0.2 ..= 0.35.
     pub poisson_ratio: f64,
-    /// Density of steel, kg/m³. Default 7850 [C]. Allowed 7000 ..= 8500.
+    /// Density of steel, kg/m³. Default 7850 \[C\]. Allowed 7000 ..= 8500.
     pub density_kg_m3: f64,
-    /// Half length of the axle (to the journal end faces), m. Default 1.10 [E].
+    /// Half length of the axle (to the journal end faces), m. Default 1.10 \[E\].
     /// Allowed 0.9 ..= 1.6 and > journal centre.
     pub axle_half_length_m: f64,
-    /// Journal diameter, m. Default 0.18 [E]. Allowed 0.08 ..= 0.3.
+    /// Journal diameter, m. Default 0.18 \[E\]. Allowed 0.08 ..= 0.3.
     pub journal_diameter_m: f64,
     /// Inner end of the journal (|y| from where the journal diameter applies), m.
-    /// Default 0.90 [E].
+    /// Default 0.90 \[E\].
     pub journal_inner_m: f64,
-    /// Wheel-seat diameter, m. Default 0.25 [E] (parameters.md §8.2: 0.24–0.26).
+    /// Wheel-seat diameter, m. Default 0.25 \[E\] (parameters.md §8.2: 0.24–0.26).
     /// Allowed 0.1 ..= 0.35.
     pub wheel_seat_diameter_m: f64,
-    /// Inner end of the wheel seat (|y|), m. Default 0.60 [E].
+    /// Inner end of the wheel seat (|y|), m. Default 0.60 \[E\].
     pub wheel_seat_inner_m: f64,
     /// Mid-axle diameter, m. Default **0.2330 — calibrated** to the 81.0 Hz first
     /// bending. parameters.md §8.2 gives 0.20–0.22 m for HXD-class axles; the calibrated
@@ -78,50 +78,50 @@ pub struct WheelsetFeParams {
     /// brake discs (2 × 180 kg) estimates are heavy (without the discs it would be
     /// 0.225 m). Allowed 0.1 ..= 0.35.
     pub mid_axle_diameter_m: f64,
-    /// Gear-seat diameter, m. Default 0.25 [E]. Allowed 0.1 ..= 0.35.
+    /// Gear-seat diameter, m. Default 0.25 \[E\]. Allowed 0.1 ..= 0.35.
     pub gear_seat_diameter_m: f64,
-    /// Half width of the gear seat about `wheelset.gear_position_m`, m. Default 0.10 [E].
+    /// Half width of the gear seat about `wheelset.gear_position_m`, m. Default 0.10 \[E\].
     /// Allowed 0 ..= 0.3.
     pub gear_seat_half_width_m: f64,
-    /// Gear wheel: mass kg, polar and diametral inertia kg m². Default 400 kg, 55, 28 [E].
+    /// Gear wheel: mass kg, polar and diametral inertia kg m². Default 400 kg, 55, 28 \[E\].
     pub gear_mass_kg: f64,
     /// Gear wheel polar inertia, kg m².
     pub gear_polar_inertia_kg_m2: f64,
     /// Gear wheel diametral inertia, kg m².
     pub gear_diametral_inertia_kg_m2: f64,
-    /// Hub (with the inner web) of one wheel: mass, kg. Default 150 [E].
+    /// Hub (with the inner web) of one wheel: mass, kg. Default 150 \[E\].
     pub hub_mass_kg: f64,
-    /// Hub polar inertia, kg m². Default 6 [E].
+    /// Hub polar inertia, kg m². Default 6 \[E\].
     pub hub_polar_inertia_kg_m2: f64,
-    /// Hub diametral inertia, kg m². Default 4 [E].
+    /// Hub diametral inertia, kg m². Default 4 \[E\].
     pub hub_diametral_inertia_kg_m2: f64,
-    /// Rim (with the outer web) of one wheel: mass, kg. Default 450 [E] (a 1.25 m wheel of
+    /// Rim (with the outer web) of one wheel: mass, kg. Default 450 \[E\] (a 1.25 m wheel of
     /// about 600 kg in total).
     pub rim_mass_kg: f64,
-    /// Rim polar inertia, kg m². Default 140 (450 kg at 0.56 m) [E].
+    /// Rim polar inertia, kg m². Default 140 (450 kg at 0.56 m) \[E\].
     pub rim_polar_inertia_kg_m2: f64,
-    /// Rim diametral inertia, kg m². Default 71 (ring: I_p/2 + m w²/12) [E].
+    /// Rim diametral inertia, kg m². Default 71 (ring: I_p/2 + m w²/12) \[E\].
     pub rim_diametral_inertia_kg_m2: f64,
     /// Wheel-mounted brake-disc pair of one wheel (lumped on the hub): mass, kg.
-    /// Default 180 [E]; 0 for none.
+    /// Default 180 \[E\]; 0 for none.
     pub brake_disc_mass_kg: f64,
-    /// Brake-disc pair polar inertia, kg m². Default 32 [E].
+    /// Brake-disc pair polar inertia, kg m². Default 32 \[E\].
     pub brake_disc_polar_inertia_kg_m2: f64,
-    /// Brake-disc pair diametral inertia, kg m². Default 16 [E].
+    /// Brake-disc pair diametral inertia, kg m². Default 16 \[E\].
     pub brake_disc_diametral_inertia_kg_m2: f64,
     /// Web axial (umbrella) stiffness between hub and rim, N/m. Default **3.201e8 —
     /// calibrated** to the 132.5 Hz symmetric umbrella / disc lateral bending mode.
     /// Allowed 1e6 ..= 1e11.
     pub web_axial_stiffness_n_per_m: f64,
     /// Outer radius of the web (rim inner radius) r_w, m, for the tilt stiffness
-    /// `k_axial r_w²/2`. Default 0.55 [E]. Allowed 0.2 ..= 0.7.
+    /// `k_axial r_w²/2`. Default 0.55 \[E\]. Allowed 0.2 ..= 0.7.
     pub web_outer_radius_m: f64,
     /// Inner radius of the web (hub outer radius), m, for the torsional stiffness.
-    /// Default 0.20 [E]. Allowed 0.1 ..= 0.5 and < `web_outer_radius_m`.
+    /// Default 0.20 \[E\]. Allowed 0.1 ..= 0.5 and < `web_outer_radius_m`.
     pub web_inner_radius_m: f64,
-    /// Web thickness, m, for the torsional stiffness. Default 0.03 [E]. Allowed 0.01 ..= 0.1.
+    /// Web thickness, m, for the torsional stiffness. Default 0.03 \[E\]. Allowed 0.01 ..= 0.1.
     pub web_thickness_m: f64,
-    /// Web radial (in-plane) stiffness, N/m. Default 5e9 [E]. Allowed 1e7 ..= 1e12.
+    /// Web radial (in-plane) stiffness, N/m. Default 5e9 \[E\]. Allowed 1e7 ..= 1e12.
     pub web_radial_stiffness_n_per_m: f64,
     /// Largest beam element length, m. Default 0.04. Allowed 0.005 ..= 0.2.
     pub max_element_length_m: f64,
