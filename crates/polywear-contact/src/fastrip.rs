@@ -229,7 +229,7 @@ impl Fastrip {
                     let (tx, ty) = st.point(xl);
                     f.px_pa[e] = tx;
                     f.py_pa[e] = ty;
-                } else if (px * px + py * py).sqrt() > 0.0 {
+                } else if px * px + py * py > 0.0 {
                     // strip-theory slip zone: μ p_n in the FASTSIM direction
                     let gmag = mu * f.bound_pa[e];
                     let (dxn, dyn_) = direction();

@@ -710,33 +710,27 @@ impl ElementFields {
 
     /// Totals `(Fx, Fy, Mz, adhesion fraction)` of the current tractions.
     pub fn totals(&self) -> (f64, f64, f64, f64) {
-        let (mut fx, mut fy, mut mz, mut adh, mut tot) = (0.0, 0.0, 0.0, 0.0, 0.0);
+        let (mut fx, mut fy, mut mz) = (0.0, 0.0, 0.0);
         for j in 0..self.n_rows() {
             let y = self.row_y_m[j];
             let r = self.row_start[j]..self.row_start[j + 1];
             let (mut rx, mut ry, mut rm) = (0.0, 0.0, 0.0);
-            for ((((px, py), x), w), a) in self.px_pa[r.clone()]
+            for (((px, py), x), w) in self.px_pa[r.clone()]
                 .iter()
                 .zip(&self.py_pa[r.clone()])
                 .zip(&self.x_m[r.clone()])
-                .zip(&self.len_m[r.clone()])
-                .zip(&self.adhesion[r])
+                .zip(&self.len_m[r])
             {
                 rx += px * w;
                 ry += py * w;
                 rm += x * py * w;
-                tot += w;
-                if *a {
-                    adh += w;
-                }
             }
             fx += rx;
             fy += ry;
             mz += rm - y * rx;
         }
         let dy = self.dy_m;
-        let frac = if tot > 0.0 { adh / tot } else { 0.0 };
-        (fx * dy, fy * dy, mz * dy, frac)
+        (fx * dy, fy * dy, mz * dy, self.adhesion_fraction())
     }
 }
 

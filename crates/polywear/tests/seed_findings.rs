@@ -8,10 +8,31 @@
 use polywear::run::{evolve, initial_state};
 use polywear::source::load_scenario;
 use polywear_evolution::{spectrum, WheelPolygon};
+use std::collections::HashMap;
 
 /// One wear iteration of `preset` from the seed's flat on a smooth track (6-revolution pass,
 /// 10 m settling) at `speed_kmh`: wheel 1l's out-of-roundness before, and its change.
+/// Computed once per (preset, speed) for the whole test binary: several findings read the
+/// same iteration (the run is deterministic), and tests needing different cases still run
+/// in parallel.
 fn one_iteration(preset: &str, speed_kmh: f64) -> (WheelPolygon, WheelPolygon) {
+    type Cell = std::sync::Arc<std::sync::OnceLock<(WheelPolygon, WheelPolygon)>>;
+    static CACHE: std::sync::OnceLock<std::sync::Mutex<HashMap<(String, u64), Cell>>> =
+        std::sync::OnceLock::new();
+    let cell = {
+        let mut map = CACHE
+            .get_or_init(Default::default)
+            .lock()
+            .unwrap_or_else(|e| e.into_inner());
+        map.entry((preset.to_string(), speed_kmh.to_bits()))
+            .or_default()
+            .clone()
+    };
+    cell.get_or_init(|| compute_one_iteration(preset, speed_kmh))
+        .clone()
+}
+
+fn compute_one_iteration(preset: &str, speed_kmh: f64) -> (WheelPolygon, WheelPolygon) {
     let o: Vec<String> = vec![
         "track.irregularity_class=0".into(),
         "evolution.iterations=1".into(),
