@@ -583,12 +583,23 @@ struct CreepLink {
     sin_g: f64,
     /// Moment arm of a force along t about the rail's torsion axis, σ y_c sin γ − h cos γ, m.
     lever_m: f64,
+    /// ω r_c: the wheel's slip velocity along y per unit yaw rate, m/s.
+    omega_rc_m_s: f64,
+    /// The explicit creep force on the wheel along x and along t, N.
+    force_xt_n: [f64; 2],
+    /// The friction limit μ N of the contact, N.
+    friction_limit_n: f64,
 }
 
 impl CreepLink {
     /// The component along the contact tangent t of a rail point vector `[x, y, z, roll]`.
     fn t_of(&self, v: [f64; 4]) -> f64 {
         self.cos_g * v[1] + self.sin_g * v[2] + self.lever_m * v[3]
+    }
+
+    /// The component along t of a wheel point vector `[x, y, z]`.
+    fn t_of_wheel(&self, v: [f64; 3]) -> f64 {
+        self.cos_g * v[1] + self.sin_g * v[2]
     }
 }
 
@@ -597,10 +608,14 @@ impl CreepLink {
 struct CreepWork {
     /// Explicit rail accelerations at each contact, `[x, y, z, roll]`.
     acc: Vec<[f64; 4]>,
-    /// The active contacts on the rail being solved.
+    /// The active contacts (solved together).
     members: Vec<usize>,
-    /// Inverse cross masses between the members, row-major.
+    /// The rail's inverse cross masses between the members (same rail), row-major.
     w: Vec<[f64; 4]>,
+    /// Rail plus wheel inverse cross masses along `[x, t]` between the members.
+    w_total: Vec<[f64; 2]>,
+    /// The wheel's generalized forces of unit forces along x and t at each member.
+    unit_gf: Vec<f64>,
     /// Dense system matrix and right-hand side (then solution).
     mat: Vec<f64>,
     rhs: Vec<f64>,
@@ -784,6 +799,13 @@ pub struct CoupledSystem {
     /// `[x, y, z, roll]` (m/s², rad/s²): the a_{n−1} term of the next velocity update,
     /// projected on that step's directions.
     creep_prev_acc: Vec<[f64; 4]>,
+    /// Per wheel: the wheel's acceleration at the contact under the explicit forces of the
+    /// step being computed, track frame `[x, y, z]` (m/s²), and the slip velocity of the
+    /// yaw angle's rate, `−ω r_c ψ̇` (m/s²): the wheel's side of the creepage's increment.
+    creep_wheel_acc: Vec<[f64; 4]>,
+    /// Per wheel: the wheel's final acceleration at the contact of the last evaluation (the
+    /// a_{n−1} of the wheel's velocity update), `[x, y, z]`.
+    creep_prev_wheel_acc: Vec<[f64; 3]>,
     /// The velocity-update coefficients (c_a, c_p) of the accelerations being computed.
     velocity_coefficients: (f64, f64),
     correction_loads: Vec<RailLoad>,
@@ -884,6 +906,8 @@ impl CoupledSystem {
             update_filters: true,
             creep_links: vec![CreepLink::default(); 2 * n_w],
             creep_prev_acc: vec![[0.0; 4]; 2 * n_w],
+            creep_wheel_acc: vec![[0.0; 4]; 2 * n_w],
+            creep_prev_wheel_acc: vec![[0.0; 3]; 2 * n_w],
             velocity_coefficients: (options.time_step_s, 0.0),
             correction_loads: Vec::with_capacity(2 * n_w),
             creep_work: CreepWork {
@@ -1362,6 +1386,9 @@ impl CoupledSystem {
                     cos_g: cgam,
                     sin_g: sg * sgam,
                     lever_m: sg * cp.rail_lateral_offset_m * sgam - h_rail * cgam,
+                    omega_rc_m_s: omega * r_c,
+                    force_xt_n: [fx, fy],
+                    friction_limit_n: mu * normal,
                 };
                 let fr = [-f[0], -f[1], -f[2]];
                 // moment about the rail's torsion axis of the force at the contact point
@@ -1397,22 +1424,29 @@ impl CoupledSystem {
         self.options.implicit_rail_creep && self.rail_filter_alpha >= 1.0
     }
 
-    /// Implicit rail-head creep damping (called after the track's accelerations, before
-    /// the vehicle's). The creep force acts on the rail head as a damper `c = ∂F/∂η / V`
-    /// (≈ 5e5 N s/m laterally) on a point whose modal mass with modes to kilohertz is a few
-    /// kg: explicitly that loop needs Δt < 2m/c. Here the force on the rail uses the rail's
-    /// velocity at the END of the step, `F = F_n − c (u_{n+1} − u_n)` (backward Euler in
-    /// that one term): with `u_{n+1} − u_n = c_a a_n − c_p a_{n−1}` (Zhai's velocity update
-    /// projected on the contact direction, a_n including the correction) and the rail's
-    /// inverse cross masses `W_ij = Φ(x_i)ᵀM⁻¹Φ(x_j)` between the contacts on one rail, the
-    /// increments solve `(I + c_a W C) Δ = Δ*` (Δ* the explicit prediction; per direction,
-    /// the contact tangent and x), and the correction `−c Δ` is applied to the rail and,
-    /// opposite, to the wheel. The contacts of a rail are solved together because their
-    /// cycles lock in phase through the cross receptances (neglected, each contact's
-    /// corrected acceleration came out twice its own prediction at 40 km/h); the wheel's
-    /// own compliance is left explicit (physics.md "Low speeds"). As Δt → 0 the correction
-    /// vanishes (consistent for any c); a steady creep force is not changed (Δ* = 0). `c` is
-    /// Kalker's linear coefficient times [`creep_damping_saturation`].
+    /// Implicit rail-head creep damping (called after the track's accelerations and a first
+    /// evaluation of the vehicle's under the explicit forces, before the final one). The
+    /// creep force acts on the rail head as a damper `c = ∂F/∂η / V` (≈ 5e5 N s/m
+    /// laterally) on a point whose modal mass with modes to kilohertz is a few kg:
+    /// explicitly that loop needs Δt < 2m/c. Here the force uses the relative velocity of
+    /// rail and wheel at the END of the step, `F = F_n − c (r_{n+1} − r_n)` with
+    /// `r = u_rail − u_wheel` along the direction (backward Euler in that one term): with
+    /// the increments predicted by Zhai's velocity update, `c_a a_n − c_p a_{n−1}`, on both
+    /// sides (the wheel's from its accelerations under the explicit forces and the yaw
+    /// angle's slip term `−ω r_c ψ̇ Δt`), and the inverse cross masses `W_ij` between the
+    /// active contacts, the rail's `Φ(x_i)ᵀM⁻¹Φ(x_j)` (same rail) plus the wheel's
+    /// `J_i M_v⁻¹ J_jᵀ` (same wheelset, rigid body and flexible modes), the increments solve
+    /// `(I + c_a W C) Δr = Δr*` (per direction, the contact tangent and x), and the
+    /// correction `−c Δr` is applied to the rail and, opposite, to the wheel, never taking
+    /// the creep force past μN ([`friction_clamp`]). The contacts are solved together
+    /// because their cycles lock in phase through the cross receptances (neglected, each
+    /// contact's corrected acceleration came out twice its own prediction at 40 km/h). The
+    /// wheel's increment matters: with the rail's alone (sessions 4–6), a wheel and rail
+    /// head moving together at 100 Hz (the rail head follows the wheel up to kilohertz)
+    /// had their creep force shifted by `c Δu_rail`, which the explicit creepage then
+    /// carried as an error of O(Δt) (physics.md "Time step and convergence"). As Δt → 0 the
+    /// correction vanishes (consistent for any c); a steady creep force is not changed
+    /// (Δr* = 0). `c` is Kalker's linear coefficient times [`creep_damping_saturation`].
     fn implicit_creep_correction(&mut self, at: &mut [f64]) {
         if !self.implicit_creep_active() {
             return;
@@ -1433,118 +1467,194 @@ impl CoupledSystem {
                 self.creep_prev_acc[wi] = a;
             }
         }
-        for side in Side::BOTH {
-            // the active contacts on this rail, solved together: their mutual point
-            // receptances through the rail are of the order of the self terms at the
-            // Nyquist frequency (neglecting them left a locked 5 kHz cycle below 60 km/h)
-            ws.members.clear();
-            ws.members.extend((0..n_c).filter(|&wi| {
-                self.creep_links[wi].active && self.creep_links[wi].side == side.index()
-            }));
-            let n = ws.members.len();
-            if n == 0 {
-                continue;
+        // the active contacts, solved together: on one rail their mutual point receptances
+        // through the rail are of the order of the self terms at the Nyquist frequency
+        // (neglecting them left a locked 5 kHz cycle below 60 km/h); on one wheelset the
+        // wheel's receptance (rigid body and flexible modes) couples its two contacts
+        ws.members.clear();
+        ws.members
+            .extend((0..n_c).filter(|&wi| self.creep_links[wi].active));
+        let n = ws.members.len();
+        if n == 0 {
+            return;
+        }
+        // the wheel's generalized forces of a unit force along x and along t at each member
+        let nv = self.vehicle.n_dof;
+        ws.unit_gf.clear();
+        ws.unit_gf.resize(2 * n * nv, 0.0);
+        for p in 0..n {
+            let wi = ws.members[p];
+            let l = self.creep_links[wi];
+            let point = WheelsetPoint::wheel(Side::BOTH[l.side]);
+            for dir in 0..2 {
+                let e = if dir == 0 {
+                    [1.0, 0.0, 0.0]
+                } else {
+                    [0.0, l.cos_g, l.sin_g]
+                };
+                let g = &mut ws.unit_gf[(2 * p + dir) * nv..(2 * p + dir + 1) * nv];
+                self.vehicle
+                    .generalized_force_at(wi / 2, point, l.offset, e, [0.0; 3], g);
             }
-            // W_ij per direction [x, y, z, roll] between the members
-            ws.w.clear();
-            ws.w.resize(n * n, [0.0; 4]);
-            for p in 0..n {
-                for q in p..n {
-                    let (la, lb) = (
-                        &self.creep_links[ws.members[p]],
-                        &self.creep_links[ws.members[q]],
-                    );
-                    let w = self.track.cross_inverse_mass(
-                        side,
-                        ws.members[p],
-                        la.x_m,
-                        ws.members[q],
-                        lb.x_m,
-                    );
+        }
+        // W_pq: the rail's Φ(x_p)ᵀM⁻¹Φ(x_q) (same rail; also kept per direction
+        // `[x, y, z, roll]` for the corrected accelerations) plus the wheel's J_p M_v⁻¹ J_qᵀ
+        // (same wheelset), along `[x, t]`
+        ws.w.clear();
+        ws.w.resize(n * n, [0.0; 4]);
+        ws.w_total.clear();
+        ws.w_total.resize(n * n, [0.0; 2]);
+        let inv_m = &self.vehicle.inv_mass;
+        for p in 0..n {
+            for q in p..n {
+                let (wp, wq) = (ws.members[p], ws.members[q]);
+                let (la, lb) = (self.creep_links[wp], self.creep_links[wq]);
+                let mut tot = [0.0; 2];
+                if la.side == lb.side {
+                    let w =
+                        self.track
+                            .cross_inverse_mass(Side::BOTH[la.side], wp, la.x_m, wq, lb.x_m);
                     // symmetric: Φ(x_q)ᵀM⁻¹Φ(x_p) = Φ(x_p)ᵀM⁻¹Φ(x_q)
                     ws.w[p * n + q] = w;
                     ws.w[q * n + p] = w;
+                    tot[0] = w[0];
+                    tot[1] = la.cos_g * lb.cos_g * w[1]
+                        + la.sin_g * lb.sin_g * w[2]
+                        + la.lever_m * lb.lever_m * w[3];
                 }
-            }
-            // longitudinal (x) and tangent (t) systems: (I + c_a W C) Δ = Δ*
-            for dir in 0..2 {
-                ws.mat.clear();
-                ws.rhs.clear();
-                for p in 0..n {
-                    let lp = self.creep_links[ws.members[p]];
-                    let a = ws.acc[ws.members[p]];
-                    let pr = self.creep_prev_acc[ws.members[p]];
-                    let d_star = if dir == 0 {
-                        c_a * a[0] - c_p * pr[0]
-                    } else {
-                        c_a * lp.t_of(a) - c_p * lp.t_of(pr)
-                    };
-                    ws.rhs.push(d_star);
-                    for q in 0..n {
-                        let lq = self.creep_links[ws.members[q]];
-                        let w = ws.w[p * n + q];
-                        let (wpq, cq) = if dir == 0 {
-                            (w[0], lq.c_x)
-                        } else {
-                            (
-                                lp.cos_g * lq.cos_g * w[1]
-                                    + lp.sin_g * lq.sin_g * w[2]
-                                    + lp.lever_m * lq.lever_m * w[3],
-                                lq.c_t,
-                            )
-                        };
-                        let id = if p == q { 1.0 } else { 0.0 };
-                        ws.mat.push(id + c_a * wpq * cq);
+                if wp / 2 == wq / 2 {
+                    for (dir, t) in tot.iter_mut().enumerate() {
+                        let gp = &ws.unit_gf[(2 * p + dir) * nv..(2 * p + dir + 1) * nv];
+                        let gq = &ws.unit_gf[(2 * q + dir) * nv..(2 * q + dir + 1) * nv];
+                        *t += gp
+                            .iter()
+                            .zip(gq)
+                            .zip(inv_m)
+                            .map(|((a, b), m)| a * b * m)
+                            .sum::<f64>();
                     }
                 }
-                solve_dense_in_place(&mut ws.mat, &mut ws.rhs, n);
-                for p in 0..n {
-                    let lp = self.creep_links[ws.members[p]];
-                    let c = if dir == 0 { lp.c_x } else { lp.c_t };
-                    ws.df[ws.members[p]][dir] = -c * ws.rhs[p];
-                }
+                ws.w_total[p * n + q] = tot;
+                ws.w_total[q * n + p] = tot;
             }
-            // the correction loads, and the corrected accelerations at the contacts (the
-            // a_{n−1} of the next step): a_p + Σ_q W_pq f_q per direction
+        }
+        // longitudinal (x) and tangent (t) systems, (I + c_a W C) r = Δ*_rail − Δ*_wheel,
+        // for the increments r of the rail's velocity relative to the wheel's: the creep
+        // force responds to the relative velocity, and a wheel and rail head that move
+        // together (the rail head follows the wheel up to kilohertz) do not change it
+        for dir in 0..2 {
+            ws.mat.clear();
+            ws.rhs.clear();
             for p in 0..n {
                 let wi = ws.members[p];
-                let mut a = ws.acc[wi];
+                let lp = self.creep_links[wi];
+                let (a, pr) = (ws.acc[wi], self.creep_prev_acc[wi]);
+                let (aw, pw) = (self.creep_wheel_acc[wi], self.creep_prev_wheel_acc[wi]);
+                let d_star = if dir == 0 {
+                    c_a * (a[0] - aw[0]) - c_p * (pr[0] - pw[0])
+                } else {
+                    // the yaw angle's slip term −ω r_c ψ changes by −ω r_c ψ̇ Δt over
+                    // the step (Δt = c_a − c_p in Zhai's update)
+                    let aw3 = [aw[0], aw[1], aw[2]];
+                    c_a * (lp.t_of(a) - lp.t_of_wheel(aw3))
+                        - c_p * (lp.t_of(pr) - lp.t_of_wheel(pw))
+                        - (c_a - c_p) * lp.cos_g * aw[3]
+                };
+                ws.rhs.push(d_star);
                 for q in 0..n {
                     let lq = self.creep_links[ws.members[q]];
-                    let [fx, ft] = ws.df[ws.members[q]];
-                    let w = ws.w[p * n + q];
-                    a[0] += w[0] * fx;
-                    a[1] += w[1] * ft * lq.cos_g;
-                    a[2] += w[2] * ft * lq.sin_g;
-                    a[3] += w[3] * ft * lq.lever_m;
+                    let cq = if dir == 0 { lq.c_x } else { lq.c_t };
+                    let id = if p == q { 1.0 } else { 0.0 };
+                    ws.mat.push(id + c_a * ws.w_total[p * n + q][dir] * cq);
                 }
-                self.creep_prev_acc[wi] = a;
-                let l = self.creep_links[wi];
-                let [df_x, df_t] = ws.df[wi];
-                let f_rail = [df_x, df_t * l.cos_g, df_t * l.sin_g];
-                self.correction_loads.push(RailLoad {
-                    wheel: wi,
-                    side,
-                    x_m: l.x_m,
-                    force_n: f_rail,
-                    moment_x_nm: l.lever_m * df_t,
-                });
-                let f_wheel = [-f_rail[0], -f_rail[1], -f_rail[2]];
-                self.vehicle.generalized_force_at(
-                    wi / 2,
-                    WheelsetPoint::wheel(side),
-                    l.offset,
-                    f_wheel,
-                    [0.0; 3],
-                    &mut self.f_ext,
-                );
-                let c = &mut self.contacts[wi];
-                (0..3).for_each(|j| c.force_track[j] += f_wheel[j]);
             }
+            solve_dense_in_place(&mut ws.mat, &mut ws.rhs, n);
+            for p in 0..n {
+                let lp = self.creep_links[ws.members[p]];
+                let c = if dir == 0 { lp.c_x } else { lp.c_t };
+                ws.df[ws.members[p]][dir] = -c * ws.rhs[p];
+            }
+        }
+        // the linearised correction never takes the creep force past the friction limit
+        for &wi in &ws.members {
+            let l = self.creep_links[wi];
+            let f = l.force_xt_n;
+            let d = [-ws.df[wi][0], -ws.df[wi][1]];
+            let s = friction_clamp(f, d, l.friction_limit_n);
+            ws.df[wi][0] *= s;
+            ws.df[wi][1] *= s;
+        }
+        // the correction loads, and the corrected rail accelerations at the contacts (the
+        // a_{n−1} of the next step): a_p + Σ_q W_pq f_q per direction, same rail
+        for p in 0..n {
+            let wi = ws.members[p];
+            let l = self.creep_links[wi];
+            let side = Side::BOTH[l.side];
+            let mut a = ws.acc[wi];
+            for q in 0..n {
+                let lq = self.creep_links[ws.members[q]];
+                if lq.side != l.side {
+                    continue;
+                }
+                let [fx, ft] = ws.df[ws.members[q]];
+                let w = ws.w[p * n + q];
+                a[0] += w[0] * fx;
+                a[1] += w[1] * ft * lq.cos_g;
+                a[2] += w[2] * ft * lq.sin_g;
+                a[3] += w[3] * ft * lq.lever_m;
+            }
+            self.creep_prev_acc[wi] = a;
+            let [df_x, df_t] = ws.df[wi];
+            let f_rail = [df_x, df_t * l.cos_g, df_t * l.sin_g];
+            self.correction_loads.push(RailLoad {
+                wheel: wi,
+                side,
+                x_m: l.x_m,
+                force_n: f_rail,
+                moment_x_nm: l.lever_m * df_t,
+            });
+            let f_wheel = [-f_rail[0], -f_rail[1], -f_rail[2]];
+            self.vehicle.generalized_force_at(
+                wi / 2,
+                WheelsetPoint::wheel(side),
+                l.offset,
+                f_wheel,
+                [0.0; 3],
+                &mut self.f_ext,
+            );
+            let c = &mut self.contacts[wi];
+            (0..3).for_each(|j| c.force_track[j] += f_wheel[j]);
         }
         if !self.correction_loads.is_empty() {
             self.track
                 .add_load_accelerations(&self.correction_loads, at);
+        }
+    }
+
+    /// The wheels' accelerations at their contact points from the vehicle accelerations
+    /// `av` (track frame): into `creep_wheel_acc` with the yaw's slip rate `−ω r_c ψ̇`
+    /// (the step's explicit prediction) or, with `final_step`, into
+    /// `creep_prev_wheel_acc` (the a_{n−1} of the next step). No allocation.
+    fn wheel_contact_accelerations(
+        &mut self,
+        xv: &[f64],
+        vv: &[f64],
+        av: &[f64],
+        final_step: bool,
+    ) {
+        for wi in 0..self.creep_links.len() {
+            let l = self.creep_links[wi];
+            let w = wi / 2;
+            let side = Side::BOTH[l.side];
+            let (_, a) =
+                self.vehicle
+                    .point_kinematics(xv, av, w, WheelsetPoint::wheel(side), l.offset);
+            if final_step {
+                self.creep_prev_wheel_acc[wi] = a;
+            } else {
+                let d = self.vehicle.wheelsets[w].rigid_dof;
+                self.creep_wheel_acc[wi] = [a[0], a[1], a[2], -l.omega_rc_m_s * vv[d + 5]];
+            }
         }
     }
 
@@ -1610,6 +1720,10 @@ impl CoupledSystem {
         self.rail_vy_filtered.iter_mut().for_each(|v| *v = 0.0);
         self.rail_vx_filtered.iter_mut().for_each(|v| *v = 0.0);
         self.creep_prev_acc.iter_mut().for_each(|a| *a = [0.0; 4]);
+        self.creep_wheel_acc.iter_mut().for_each(|a| *a = [0.0; 4]);
+        self.creep_prev_wheel_acc
+            .iter_mut()
+            .for_each(|a| *a = [0.0; 3]);
         // Fresh contact solvers too: their element layouts are cached and rescaled from the
         // last patch built, so a reused solver gives results that differ in the last bits
         // from a fresh one (a resumed run, which builds a new system, then drifted from an
@@ -1981,6 +2095,22 @@ impl NyquistMonitor {
 /// larger of the secant `|T|/|T_lin|` and the Johnson–Vermeulen tangent
 /// `(1 − |T|/(μN))^(2/3)` (of `F/μN = 1 − (1 − u/3)³`, `u = k s/(μN)`; Johnson & Vermeulen
 /// 1964), capped at 1.
+/// The factor `s ∈ [0, 1]` of a creep force correction `d` (on the wheel, `[x, t]`, N) that
+/// keeps the corrected force `f + s d` within the friction limit `mu_n` (Coulomb): 1 when
+/// `|f + d| ≤ μN`, else the root of `|f + s d| = max(μN, |f|)`.
+fn friction_clamp(f: [f64; 2], d: [f64; 2], mu_n: f64) -> f64 {
+    let lim = mu_n.max(f[0].hypot(f[1]));
+    let g = [f[0] + d[0], f[1] + d[1]];
+    let dd = d[0] * d[0] + d[1] * d[1];
+    if g[0] * g[0] + g[1] * g[1] <= lim * lim || dd == 0.0 {
+        return 1.0;
+    }
+    let fd = f[0] * d[0] + f[1] * d[1];
+    let ff = f[0] * f[0] + f[1] * f[1];
+    let disc = (fd * fd - dd * (ff - lim * lim)).max(0.0);
+    ((-fd + disc.sqrt()) / dd).clamp(0.0, 1.0)
+}
+
 fn creep_damping_saturation(t_force_n: f64, t_linear_n: f64, mu_n: f64) -> f64 {
     let secant = if t_linear_n > 0.0 {
         t_force_n / t_linear_n
@@ -2037,17 +2167,35 @@ impl SecondOrderSystem for PassSystem<'_, '_> {
             .contact_forces(t_s, xv, vv, xt, vt, self.surfaces)?;
         let (av, at) = a.split_at_mut(nv);
         self.sys.track.accelerations(xt, vt, &self.sys.loads, at);
+        let implicit = self.sys.implicit_creep_active();
+        if implicit {
+            // the wheels' accelerations under the explicit forces: their velocity
+            // increments over the step are the wheel's side of the creepage's increment
+            self.vehicle_accelerations(xv, vv, av);
+            self.sys.wheel_contact_accelerations(xv, vv, av, false);
+        }
         self.sys.implicit_creep_correction(at);
-        self.sys.vehicle.accelerations(xv, vv, &self.sys.f_ext, av);
-        if self.damping > 0.0 {
-            for i in 0..nv {
-                av[i] -= self.damping * vv[i];
-            }
+        self.vehicle_accelerations(xv, vv, av);
+        if implicit {
+            self.sys.wheel_contact_accelerations(xv, vv, av, true);
         }
         Ok(())
     }
     fn velocity_update_coefficients(&mut self, c_a: f64, c_p: f64) {
         self.sys.velocity_coefficients = (c_a, c_p);
+    }
+}
+
+impl PassSystem<'_, '_> {
+    /// The vehicle's accelerations under the current external forces (with the settling
+    /// damping).
+    fn vehicle_accelerations(&self, xv: &[f64], vv: &[f64], av: &mut [f64]) {
+        self.sys.vehicle.accelerations(xv, vv, &self.sys.f_ext, av);
+        if self.damping > 0.0 {
+            for (a, v) in av.iter_mut().zip(vv) {
+                *a -= self.damping * v;
+            }
+        }
     }
 }
 

@@ -171,10 +171,11 @@ fn fastest_growing_high_order_follows_a_fixed_frequency() {
 
 /// The same finding as a growth rate: at 70 km/h the fastest growth of orders 16–25 with the
 /// flexible wheelset (Model-I) is far above the rigid wheelset's (Model-II), whose orders
-/// 18–25 do not grow at all on a smooth track. Measured: Model-I 7.7e-2 per iteration,
-/// Model-II 2.3e-2 (3.3e-2 and 1.3e-2 before the wear's slip-zone sub-grid); asserted with a
-/// factor 1.5 (measured 3.3). Model-II's orders 18–25 decay: their largest rate is −1.1e-2
-/// (asserted < 0).
+/// 18–25 do not grow at all on a smooth track. Measured: Model-I 8.3e-2 per iteration,
+/// Model-II 3.1e-2 (7.7e-2 and 2.3e-2 before the implicit creep correction used the wheel's
+/// velocity increment, session 7; 3.3e-2 and 1.3e-2 before the wear's slip-zone sub-grid);
+/// asserted with a factor 1.5 (measured 2.7). Model-II's orders 18–25 decay: their largest
+/// rate is −5.2e-3 (−1.1e-2 before; asserted < 0).
 #[test]
 fn flexible_wheelset_growth_rate_of_orders_16_to_25() {
     let g1 = growth_ratio("paper-flat-model-i", 70.0);
@@ -185,6 +186,7 @@ fn flexible_wheelset_growth_rate_of_orders_16_to_25() {
     assert!(m1 > 0.0);
     assert!(m1 > 1.5 * m2, "Model-I {m1:.2e} vs Model-II {m2:.2e}");
     let m2_18_25 = g2[17..25].iter().cloned().fold(f64::MIN, f64::max);
+    eprintln!("fastest growth of orders 18-25 at 70 km/h: Model-II {m2_18_25:.2e}");
     assert!(m2_18_25 < 0.0, "Model-II orders 18-25 grow: {m2_18_25:.2e}");
 }
 
@@ -192,9 +194,10 @@ fn flexible_wheelset_growth_rate_of_orders_16_to_25() {
 /// (Model-I and -III) and not with the rail's alone (Model-II). With both flexibilities
 /// (Model-III) the effect is weaker than on the lumped track (the modal rail's compliance in
 /// series with the wheelset's modes), but it remains: at 70 km/h on the smooth track
-/// Model-III's fastest rate over orders 18–21 is +2.0e-2 per iteration (order 18), Model-II's
-/// −1.1e-2 (all four decay), Model-I's +7.7e-2. Asserted: Model-III's is positive and above
-/// Model-II's by at least 1e-2 (measured 3.1e-2). On the class-5 track of the Figure 13 runs
+/// Model-III's fastest rate over orders 18–21 is +2.7e-2 per iteration, Model-II's −5.2e-3
+/// (all four decay), Model-I's +8.3e-2 (before session 7's implicit creep correction with the
+/// wheel's increment: +2.0e-2, −1.1e-2, +7.7e-2). Asserted: Model-III's is positive and
+/// above Model-II's by at least 1e-2 (measured 3.2e-2). On the class-5 track of the Figure 13 runs
 /// the irregularity-driven growth is larger than this difference (seed-figures.md).
 #[test]
 fn wheelset_flexibility_grows_orders_18_to_21_with_flexible_rails() {
@@ -213,9 +216,12 @@ fn wheelset_flexibility_grows_orders_18_to_21_with_flexible_rails() {
 /// Seed §3.3: the 7th–8th orders (30–40 Hz at 70 km/h: the P2 resonance, 34 Hz here, and the
 /// sleeper passing) grow with the rail's flexibility (Model-II, -III) and not with the
 /// wheelset's alone (Model-I). One iteration at 70 km/h on the smooth track, fastest growth
-/// rate of orders 7–8: Model-I +8.2e-3 per iteration, Model-II +3.8e-2 (order 7), Model-III
-/// +1.3e-2 (order 8). Asserted: Model-II above twice Model-I (measured 4.7×), Model-III above
-/// Model-I (measured 1.6×).
+/// rate of orders 7–8: Model-I +2.1e-2 per iteration, Model-II +5.0e-2, Model-III +2.4e-2
+/// (before session 7's implicit creep correction with the wheel's increment: +8.2e-3,
+/// +3.8e-2, +1.3e-2). Asserted: Model-II above twice Model-I (measured 2.3×), Model-III above
+/// Model-I (measured 1.13×: with the wheel's increment in the correction Model-I's orders
+/// 7–8 grow 2.6× faster than before, the rail-flexible models' 1.3–1.8×, so Model-III's edge
+/// over Model-I is thin; not tuned).
 #[test]
 fn rail_flexibility_grows_orders_7_to_8() {
     let max = |g: &[f64]| g[6..8].iter().cloned().fold(f64::MIN, f64::max);
