@@ -2,16 +2,18 @@
 //!
 //! The creep force acts on the rail head as a damper c = f₂₂/V ≈ 5e5 N s/m on a point whose
 //! modal mass with rail modes to kilohertz is a few kg, so an explicit step is unstable
-//! above Δt ≈ 2m/c. With the correction the force on the rail uses the rail's velocity at
-//! the end of the step (backward Euler in that one term). Checked here: without it (and
+//! above Δt ≈ 2m/c. With the correction the creep force uses the rail's velocity relative
+//! to the wheel's at the end of the step (backward Euler in that one term). Checked here: without it (and
 //! without the old low-pass filter) the default locomotive on a smooth track locks into a
 //! limit cycle at the Nyquist frequency at Δt = 1e-4 s; with it there is none; the
-//! correction leaves a steady creep force unchanged (traction); and the creepage converges
-//! as Δt falls.
+//! correction leaves a steady creep force unchanged (traction); the contacts solved together
+//! are stable at low speed; and under a polygon the creepage's fluctuation converges as Δt
+//! falls, already at the default step (the relative-velocity increment).
 
 mod common;
 use polywear_dynamics::coupled::{
     required_track_length_m, ChannelRecorder, CoupledSystem, Flexibility, PassOptions, SmoothTrack,
+    WheelSurface,
 };
 use polywear_track::{modal::ModalTrack, TrackParams};
 use polywear_vehicle::{LocomotiveParams, VehicleModel, WheelsetParams};
@@ -22,6 +24,19 @@ use common::s1002_chn60;
 /// the recorded lateral and longitudinal creepage of wheel 1l.
 fn pass(dt: f64, implicit: bool, traction_nm: f64, revolutions: u32) -> (Vec<f64>, Vec<f64>) {
     try_pass(dt, implicit, traction_nm, revolutions).unwrap()
+}
+
+/// A harmonic polygon of `order` and amplitude `amplitude_m` on a 1.25 m wheel.
+struct Polygon {
+    order: f64,
+    amplitude_m: f64,
+}
+
+impl WheelSurface for Polygon {
+    fn radius_deviation_m(&self, s_m: f64) -> f64 {
+        let c = std::f64::consts::PI * 1.25;
+        self.amplitude_m * (2.0 * std::f64::consts::PI * self.order * s_m / c).cos()
+    }
 }
 
 /// [`pass`], with the pass's error.
@@ -76,6 +91,62 @@ fn try_pass_at(
     let mut rec = ChannelRecorder::default();
     sys.run_pass(&[], &mut rec)?;
     Ok((rec.column(0), rec.column(1)))
+}
+
+/// A Model-II pass at 70 km/h and step `dt` with every wheel carrying [`Polygon`] of order 20
+/// (98.9 Hz), 30 µm: the amplitude of the lateral creepage at the passing frequency on wheels
+/// 1l and 1r over the pass's second half (least-squares fit of a sinusoid).
+fn polygon_creepage_amplitudes(dt: f64) -> [f64; 2] {
+    let tp = TrackParams {
+        irregularity_class: 0,
+        cutoff_frequency_hz: 2000.0,
+        ..TrackParams::default()
+    };
+    let vehicle =
+        VehicleModel::rigid(&LocomotiveParams::default(), &WheelsetParams::default()).unwrap();
+    let speed_kmh = 70.0;
+    let opts = PassOptions {
+        speed_kmh,
+        time_step_s: dt,
+        revolutions: 3,
+        settle_time_s: 0.2,
+        rail_lateral_velocity_filter_hz: 0.0,
+        channels: vec!["creepage_y_1l".into(), "creepage_y_1r".into()],
+        ..PassOptions::default()
+    };
+    let len = required_track_length_m(&vehicle, &tp, &opts).unwrap();
+    let track = Box::new(ModalTrack::new(&tp, len).unwrap());
+    let mut sys = CoupledSystem::new(
+        Flexibility::II,
+        vehicle,
+        track,
+        Box::new(s1002_chn60(&tp)),
+        Box::new(SmoothTrack),
+        opts,
+    )
+    .unwrap();
+    let poly = Polygon {
+        order: 20.0,
+        amplitude_m: 30e-6,
+    };
+    let surfaces: [&dyn WheelSurface; 1] = [&poly];
+    let mut rec = ChannelRecorder::default();
+    sys.run_pass(&surfaces, &mut rec).unwrap();
+    let f_hz = poly.order * speed_kmh / 3.6 / (std::f64::consts::PI * 1.25);
+    [0, 1].map(|c| {
+        let x = rec.column(c);
+        let n0 = x.len() / 2;
+        let tail = &x[n0..];
+        let m = mean(tail);
+        let w = 2.0 * std::f64::consts::PI * f_hz * dt;
+        let (mut sc, mut ss) = (0.0, 0.0);
+        for (k, v) in tail.iter().enumerate() {
+            let th = w * (n0 + k) as f64;
+            sc += (v - m) * th.cos();
+            ss += (v - m) * th.sin();
+        }
+        2.0 * sc.hypot(ss) / tail.len() as f64
+    })
 }
 
 /// Amplitude of the Nyquist-frequency component (−1)^k of the last `n` samples.
@@ -148,5 +219,41 @@ fn the_contacts_of_a_rail_solved_together_are_stable_at_low_speed() {
         let n = nyquist_amplitude(&eta, 2000);
         println!("{v} km/h, 1e-4 s: Nyquist amplitude of the lateral creepage {n:.2e}");
         assert!(n < 5e-8, "{v} km/h: Nyquist cycle {n:e}");
+    }
+}
+
+/// The creepage converges in Δt under a polygon: the lateral creepage's amplitude at the
+/// passing frequency of a 20th-order, 30 µm polygon (98.9 Hz at 70 km/h, smooth track,
+/// Model-II) at 1e-4 s and at 5e-5 s against 2.5e-5 s. The correction uses the increment of
+/// the rail's velocity relative to the wheel's: with the rail's alone (before session 7) a
+/// wheel and rail head moving together had their creep force shifted by `c Δu_rail`, an
+/// O(Δt) error that the recorded (explicit) creepage, which the wear sees, carried.
+/// Measured, amplitude on wheel 1l (1r) at 1e-4 / 5e-5 / 2.5e-5 s: 7.99 / 8.01 / 8.02e-6
+/// (6.83 / 6.84 / 6.85e-6), 0.3 % apart at the default step. The former correction (rail's
+/// increment alone) gave 8.38 / 5.10 / 5.91e-6 and, at 1.25e-5 and 6.25e-6 s, 6.86 and
+/// 7.42e-6 (1r: 9.89 / 5.81 / 5.55 / 6.04 / 6.42e-6): the same limit, approached at first
+/// order from 42 % (78 %) off at 1e-4 s. Asserted within 10 % at 1e-4 s and 5 % at 5e-5 s
+/// (the former correction fails both).
+#[test]
+fn polygon_creepage_converges_with_the_time_step() {
+    let r = polygon_creepage_amplitudes(2.5e-5);
+    for (dt, tol) in [(1e-4, 0.10), (5e-5, 0.05)] {
+        let a = polygon_creepage_amplitudes(dt);
+        for k in 0..2 {
+            let e = (a[k] / r[k] - 1.0).abs();
+            println!(
+                "wheel 1{}: lateral creepage at 98.9 Hz {:.3e} at {dt:e} s, {:.3e} at 2.5e-5 s ({:.1} %)",
+                ["l", "r"][k],
+                a[k],
+                r[k],
+                100.0 * e
+            );
+            assert!(
+                r[k] > 1e-7,
+                "the polygon should move the creepage: {:e}",
+                r[k]
+            );
+            assert!(e < tol, "wheel {k}: {:e} vs {:e}", a[k], r[k]);
+        }
     }
 }
