@@ -612,8 +612,9 @@ struct CreepWork {
     members: Vec<usize>,
     /// The rail's inverse cross masses between the members (same rail), row-major.
     w: Vec<[f64; 4]>,
-    /// Rail plus wheel inverse cross masses along `[x, t]` between the members.
-    w_total: Vec<[f64; 2]>,
+    /// The rail's and the wheel's inverse cross masses along `[x, t]` between the members,
+    /// `[rail x, rail t, wheel x, wheel t]`.
+    w_total: Vec<[f64; 4]>,
     /// The wheel's generalized forces of unit forces along x and t at each member.
     unit_gf: Vec<f64>,
     /// Dense system matrix and right-hand side (then solution).
@@ -1428,25 +1429,30 @@ impl CoupledSystem {
     /// evaluation of the vehicle's under the explicit forces, before the final one). The
     /// creep force acts on the rail head as a damper `c = ∂F/∂η / V` (≈ 5e5 N s/m
     /// laterally) on a point whose modal mass with modes to kilohertz is a few kg:
-    /// explicitly that loop needs Δt < 2m/c. Here the force uses the relative velocity of
-    /// rail and wheel at the END of the step, `F = F_n − c (r_{n+1} − r_n)` with
-    /// `r = u_rail − u_wheel` along the direction (backward Euler in that one term): with
-    /// the increments predicted by Zhai's velocity update, `c_a a_n − c_p a_{n−1}`, on both
-    /// sides (the wheel's from its accelerations under the explicit forces and the yaw
-    /// angle's slip term `−ω r_c ψ̇ Δt`), and the inverse cross masses `W_ij` between the
-    /// active contacts, the rail's `Φ(x_i)ᵀM⁻¹Φ(x_j)` (same rail) plus the wheel's
+    /// explicitly that loop needs Δt < 2m/c. Here the force uses the rail's velocity at the
+    /// END of the step relative to a share θ of the wheel's increment,
+    /// `F = F_n − c (Δu_rail − θ Δu_wheel)` along the direction (backward Euler in that one
+    /// term): with the increments predicted by Zhai's velocity update, `c_a a_n − c_p a_{n−1}`,
+    /// on both sides (the wheel's from its accelerations under the explicit forces and the
+    /// yaw angle's slip term `−ω r_c ψ̇ Δt`), and the inverse cross masses between the active
+    /// contacts, the rail's `W_ij = Φ(x_i)ᵀM⁻¹Φ(x_j)` (same rail) and the wheel's
     /// `J_i M_v⁻¹ J_jᵀ` (same wheelset, rigid body and flexible modes), the increments solve
-    /// `(I + c_a W C) Δr = Δr*` (per direction, the contact tangent and x), and the
-    /// correction `−c Δr` is applied to the rail and, opposite, to the wheel, never taking
-    /// the creep force past μN ([`friction_clamp`]). The contacts are solved together
-    /// because their cycles lock in phase through the cross receptances (neglected, each
-    /// contact's corrected acceleration came out twice its own prediction at 40 km/h). The
-    /// wheel's increment matters: with the rail's alone (sessions 4–6), a wheel and rail
-    /// head moving together at 100 Hz (the rail head follows the wheel up to kilohertz)
-    /// had their creep force shifted by `c Δu_rail`, which the explicit creepage then
-    /// carried as an error of O(Δt) (physics.md "Time step and convergence"). As Δt → 0 the
-    /// correction vanishes (consistent for any c); a steady creep force is not changed
-    /// (Δr* = 0). `c` is Kalker's linear coefficient times [`creep_damping_saturation`].
+    /// `(I + c_a (W + θ W_wheel) C) r = Δu*_rail − θ Δu*_wheel` (per direction, the contact
+    /// tangent and x), and the correction `−c r` is applied to the rail and, opposite, to the
+    /// wheel, never taking the creep force past μN ([`friction_clamp`]). The share is
+    /// `θ = k/(1 + k)` with the contact's stiffness ratio `k = c_a c W_ii`: a light rail head
+    /// (the modal rail, k ≈ 25 at 1e-4 s) follows the wheel within the step, and the creep
+    /// force must respond to the relative increment (θ → 1: with the rail's increment alone,
+    /// sessions 4–6, a wheel and rail head moving together had their creep force shifted by
+    /// `c Δu_rail`, an O(Δt) error the explicit creepage carried into the wear); a heavy rail
+    /// body (the lumped track, k ≈ 0.5) does not, and there the wheel's creep damping is
+    /// better left to the explicit second-order update than made backward Euler (θ → 0; with
+    /// θ = 1 Model-I's one-iteration growth rates were 33 % off at 1e-4 s, with θ = k/(1 + k)
+    /// 1.5 %). The contacts are solved together because their cycles lock in phase through
+    /// the cross receptances (neglected, each contact's corrected acceleration came out twice
+    /// its own prediction at 40 km/h). As Δt → 0 the correction vanishes (consistent for any
+    /// c and θ); a steady creep force is not changed. `c` is Kalker's linear coefficient
+    /// times [`creep_damping_saturation`].
     fn implicit_creep_correction(&mut self, at: &mut [f64]) {
         if !self.implicit_creep_active() {
             return;
@@ -1503,13 +1509,13 @@ impl CoupledSystem {
         ws.w.clear();
         ws.w.resize(n * n, [0.0; 4]);
         ws.w_total.clear();
-        ws.w_total.resize(n * n, [0.0; 2]);
+        ws.w_total.resize(n * n, [0.0; 4]);
         let inv_m = &self.vehicle.inv_mass;
         for p in 0..n {
             for q in p..n {
                 let (wp, wq) = (ws.members[p], ws.members[q]);
                 let (la, lb) = (self.creep_links[wp], self.creep_links[wq]);
-                let mut tot = [0.0; 2];
+                let mut tot = [0.0; 4];
                 if la.side == lb.side {
                     let w =
                         self.track
@@ -1523,7 +1529,7 @@ impl CoupledSystem {
                         + la.lever_m * lb.lever_m * w[3];
                 }
                 if wp / 2 == wq / 2 {
-                    for (dir, t) in tot.iter_mut().enumerate() {
+                    for (dir, t) in tot[2..].iter_mut().enumerate() {
                         let gp = &ws.unit_gf[(2 * p + dir) * nv..(2 * p + dir + 1) * nv];
                         let gq = &ws.unit_gf[(2 * q + dir) * nv..(2 * q + dir + 1) * nv];
                         *t += gp
@@ -1550,22 +1556,34 @@ impl CoupledSystem {
                 let lp = self.creep_links[wi];
                 let (a, pr) = (ws.acc[wi], self.creep_prev_acc[wi]);
                 let (aw, pw) = (self.creep_wheel_acc[wi], self.creep_prev_wheel_acc[wi]);
-                let d_star = if dir == 0 {
-                    c_a * (a[0] - aw[0]) - c_p * (pr[0] - pw[0])
+                let (d_star_rail, d_star_wheel) = if dir == 0 {
+                    (c_a * a[0] - c_p * pr[0], c_a * aw[0] - c_p * pw[0])
                 } else {
                     // the yaw angle's slip term −ω r_c ψ changes by −ω r_c ψ̇ Δt over
                     // the step (Δt = c_a − c_p in Zhai's update)
                     let aw3 = [aw[0], aw[1], aw[2]];
-                    c_a * (lp.t_of(a) - lp.t_of_wheel(aw3))
-                        - c_p * (lp.t_of(pr) - lp.t_of_wheel(pw))
-                        - (c_a - c_p) * lp.cos_g * aw[3]
+                    (
+                        c_a * lp.t_of(a) - c_p * lp.t_of(pr),
+                        c_a * lp.t_of_wheel(aw3) - c_p * lp.t_of_wheel(pw)
+                            + (c_a - c_p) * lp.cos_g * aw[3],
+                    )
                 };
-                ws.rhs.push(d_star);
+                // the share θ of the wheel's increment: k/(1 + k), k = c_a c W_rail the
+                // contact's own stiffness ratio. A light rail head (k ≫ 1, the modal rail)
+                // follows the wheel within the step, and the creep force must see the
+                // relative increment (θ → 1); a heavy rail body (the lumped track, k ≈ 0.5)
+                // does not, and the wheel's creep damping is better left to the explicit
+                // second-order update (θ → 0) than made first-order backward Euler
+                let c_own = if dir == 0 { lp.c_x } else { lp.c_t };
+                let k = c_a * c_own * ws.w_total[p * n + p][dir];
+                let theta = k / (1.0 + k);
+                ws.rhs.push(d_star_rail - theta * d_star_wheel);
                 for q in 0..n {
                     let lq = self.creep_links[ws.members[q]];
                     let cq = if dir == 0 { lq.c_x } else { lq.c_t };
                     let id = if p == q { 1.0 } else { 0.0 };
-                    ws.mat.push(id + c_a * ws.w_total[p * n + q][dir] * cq);
+                    let w = ws.w_total[p * n + q];
+                    ws.mat.push(id + c_a * (w[dir] + theta * w[2 + dir]) * cq);
                 }
             }
             solve_dense_in_place(&mut ws.mat, &mut ws.rhs, n);

@@ -69,25 +69,32 @@
 //! The creep force acts on the rail head as a damper `c = ∂F/∂η / V` (≈ 5e5 N s/m) on a point
 //! whose modal mass with rail modes to kilohertz is a few kg; explicitly that needs
 //! Δt < 2m/c (at 1e-4 s the explicit loop's lateral creepage locks into a Nyquist cycle,
-//! test `implicit_creep`). The force uses the relative velocity of rail and wheel at the end
-//! of the step: `F = F_n − c (r_{n+1} − r_n)`, `r = u_rail − u_wheel`, with Zhai's velocity
-//! update projected on the contact direction on both sides
+//! test `implicit_creep`). The force uses the rail's velocity at the end of the step
+//! relative to a share θ of the wheel's increment, `F = F_n − c (Δu_rail − θ Δu_wheel)`,
+//! with Zhai's velocity update projected on the contact direction on both sides
 //! (`SecondOrderSystem::velocity_update_coefficients`; the wheel's increment from its
 //! accelerations under the explicit forces), the inverse point and cross masses of the rail,
 //! Φ(x_i)ᵀM⁻¹Φ(x_j) (`TrackModel::point_inverse_mass`, `cross_inverse_mass`, closed form),
 //! and of the wheel, J_i M_v⁻¹ J_jᵀ (rigid body and flexible modes), and the correction
 //! applied to the rail (`TrackModel::add_load_accelerations`) and, opposite, to the wheel,
 //! along x and along the contact tangent (lateral bending, vertical bending through sin γ
-//! and torsion through its lever). All active contacts are solved together,
-//! `(I + c_a W C) Δr = Δr*` per direction: with the rail's cross terms neglected the four
-//! wheels' cycles locked in phase below 60 km/h; the wheel's terms couple a wheelset's two
-//! contacts. It vanishes as Δt → 0 and leaves a steady creep force unchanged; a correction
-//! never takes the creep force past μN. Until session 7 only the rail's increment was used:
-//! a wheel and rail head moving together (the rail head follows the wheel up to kilohertz)
-//! then had their creep force shifted by `c Δu_rail`, and the explicit creepage — what the
-//! wear sees — carried that shift as an error of O(Δt) (on the seed's flat case, right
-//! leading wheel, 80–130 Hz lateral creepage 1.56e-5 at the default step against 0.96e-5 at
-//! 2.5e-5 s; now 1.01e-5, physics.md "Time step and convergence"). It replaces the former
+//! and torsion through its lever). All active contacts are solved together: with the rail's
+//! cross terms neglected the four wheels' cycles locked in phase below 60 km/h; the wheel's
+//! terms couple a wheelset's two contacts. The share is `θ = k/(1 + k)`, `k = c_a c W_ii`
+//! the contact's stiffness ratio: the modal rail head (k ≈ 25 at 1e-4 s) follows the wheel
+//! within a step and the force must respond to the relative increment; the lumped track's
+//! heavy rail body (k ≈ 0.5) does not, and the wheel's creep damping is then better left to
+//! the explicit update. It vanishes as Δt → 0 and leaves a steady creep force unchanged; a
+//! correction never takes the creep force past μN. Until session 7 only the rail's
+//! increment was used (θ = 0): a wheel and rail head moving together then had their creep
+//! force shifted by `c Δu_rail`, and the explicit creepage — what the wear sees — carried
+//! that shift as an error of O(Δt): under a 20th-order polygon (Model-II, 70 km/h) the
+//! lateral creepage at the passing frequency was 42–78 % off at 1e-4 s (now 1 %, test
+//! `polygon_creepage_converges_with_the_time_step`); Model-I's one-iteration growth rates on
+//! the smooth track 15 % off a 6.25e-6 s reference (now 1.5 %, test
+//! `lumped_track_wear_iteration_converges_at_the_default_step`); the flat case on the
+//! class-5 track (Model-III) 102 % off in orders 16–25 (now 44 %: what is left is carried by
+//! flange-root approaches, physics.md "Time step and convergence"). It replaces the former
 //! 100 Hz low-pass of the rail's velocity in the creepage
 //! (`PassOptions::rail_lateral_velocity_filter_hz`, still available, which switches the
 //! correction off), whose attenuation (gain 0.61 at 130 Hz) moved the fastest-growing order
@@ -105,7 +112,7 @@
 //! # Seed Figures 7–10 (tests/seed_figures.rs)
 //! On the Fig. 5 polygon at 75 km/h, smooth track, scenario defaults: wheelset (axle-box)
 //! vertical acceleration 80–130 Hz: I 13.5, II 8.8, III 9.4 m/s² rms (seed ordering holds);
-//! lateral creepage std: I 3.3e-5, II 1.5e-5, III 1.8e-5 (holds; 4.8e-5, 2.2e-5, 3.4e-5 before
+//! lateral creepage std: I 3.1e-5, II 1.4e-5, III 1.6e-5 (holds; 4.8e-5, 2.2e-5, 3.4e-5 before
 //! the implicit creep correction used the wheel's increment); vertical force 80–130 Hz:
 //! I 20.1, II 12.5, III 12.8 kN rms — the seed has II and III above I; here the lumped
 //! track's single rail/sleeper mass on the ballast spring under each wheel has a real

@@ -2,13 +2,13 @@
 //!
 //! The creep force acts on the rail head as a damper c = f₂₂/V ≈ 5e5 N s/m on a point whose
 //! modal mass with rail modes to kilohertz is a few kg, so an explicit step is unstable
-//! above Δt ≈ 2m/c. With the correction the creep force uses the rail's velocity relative
-//! to the wheel's at the end of the step (backward Euler in that one term). Checked here: without it (and
+//! above Δt ≈ 2m/c. With the correction the creep force uses the rail's velocity at the end
+//! of the step relative to a share of the wheel's (backward Euler in that one term). Checked here: without it (and
 //! without the old low-pass filter) the default locomotive on a smooth track locks into a
 //! limit cycle at the Nyquist frequency at Δt = 1e-4 s; with it there is none; the
 //! correction leaves a steady creep force unchanged (traction); the contacts solved together
 //! are stable at low speed; and under a polygon the creepage's fluctuation converges as Δt
-//! falls, already at the default step (the relative-velocity increment).
+//! falls, already at the default step (the wheel's increment in the correction).
 
 mod common;
 use polywear_dynamics::coupled::{
@@ -228,12 +228,15 @@ fn the_contacts_of_a_rail_solved_together_are_stable_at_low_speed() {
 /// the rail's velocity relative to the wheel's: with the rail's alone (before session 7) a
 /// wheel and rail head moving together had their creep force shifted by `c Δu_rail`, an
 /// O(Δt) error that the recorded (explicit) creepage, which the wear sees, carried.
-/// Measured, amplitude on wheel 1l (1r) at 1e-4 / 5e-5 / 2.5e-5 s: 7.99 / 8.01 / 8.02e-6
-/// (6.83 / 6.84 / 6.85e-6), 0.3 % apart at the default step. The former correction (rail's
-/// increment alone) gave 8.38 / 5.10 / 5.91e-6 and, at 1.25e-5 and 6.25e-6 s, 6.86 and
-/// 7.42e-6 (1r: 9.89 / 5.81 / 5.55 / 6.04 / 6.42e-6): the same limit, approached at first
-/// order from 42 % (78 %) off at 1e-4 s. Asserted within 10 % at 1e-4 s and 5 % at 5e-5 s
-/// (the former correction fails both).
+/// Measured, amplitude on wheel 1l (1r) at 1e-4 / 5e-5 / 2.5e-5 / 1.25e-5 / 6.25e-6 s:
+/// 7.62 / 7.65 / 7.69 / 7.73 / 7.79e-6 (6.55 / 6.58 / 6.60 / 6.64 / 6.68e-6), 0.9 % apart at
+/// the default step against 2.5e-5 s. The share θ = k/(1 + k) of the wheel's increment falls
+/// with the step (k ∝ Δt; 0.96 at 1e-4 s, 0.6 at 6.25e-6 s), so the finest steps creep up
+/// toward the θ = 1 scheme's 8.0e-6 (6.85e-6), which is flat from 1e-4 to 2.5e-5 s: at the
+/// default step this measure is about 5 % low. The former correction (the rail's increment
+/// alone, θ = 0) gave 8.38 / 5.10 / 5.91 / 6.86 / 7.42e-6 (1r: 9.89 / 5.81 / 5.55 / 6.04 /
+/// 6.42e-6): the same limit, approached at first order from 42 % (78 %) off at 1e-4 s.
+/// Asserted within 10 % at 1e-4 s and 5 % at 5e-5 s (the former correction fails both).
 #[test]
 fn polygon_creepage_converges_with_the_time_step() {
     let r = polygon_creepage_amplitudes(2.5e-5);

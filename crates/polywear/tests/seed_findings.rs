@@ -71,9 +71,10 @@ fn change_band_rms(preset: &str, bands: &[(usize, usize)]) -> Vec<f64> {
 /// Seed §3.2 / Figure 13: the flat-locked wear of orders 16–25 is stronger with the flexible
 /// wheelset (Model-I) than with the rigid one (Model-II), and that of orders 5–10 (P2, the
 /// sleeper support) stronger with the flexible rails. Measured (6-revolution pass, smooth
-/// track, Δt 1e-4 s, the wear's slip-zone sub-grid): orders 16–25 Model-I 1.50× Model-II
-/// (0.62 against 0.41 µm; 1.6× before the sub-grid, 1.3× with the former 100 Hz
-/// rail-velocity filter at 5e-5 s); orders 5–10 Model-II 1.07× Model-I. We assert
+/// track, Δt 1e-4 s, the wear's slip-zone sub-grid, session 7's creep correction): orders
+/// 16–25 Model-I 1.42× Model-II (0.62 against 0.43 µm; 1.50× before the correction, 1.6×
+/// before the sub-grid, 1.3× with the former 100 Hz rail-velocity filter at 5e-5 s); orders
+/// 5–10 Model-II 1.20× Model-I (1.07× before). We assert
 /// the 16–25 ordering with a margin of 1.1 (half the measured excess: a model without the
 /// wheelset's flexibility in the contact, or with its modes far from 81/132 Hz, gives ≤ 1);
 /// the 5–10 ordering is printed, not asserted: its measured margin (3–7 %) is within what the
@@ -115,9 +116,9 @@ fn growth_ratio(preset: &str, speed_kmh: f64) -> Vec<f64> {
 /// interpolated) and (b) at the same order (a fixed-wavelength mechanism). Measured
 /// (Model-I, smooth track, 6 revolutions; default step 1e-4 s at both speeds, the contacts
 /// of a rail solved together, the wear's slip-zone sub-grid, FASTSIM's strip-integral forces):
-/// correlation (a) 0.94, (b) 0.57.
+/// correlation (a) 0.93, (b) 0.56 (0.94 and 0.57 before session 7's creep correction).
 /// (Before the sub-grid, whose wear depended on the contact grid: 0.87 and 0.60, and 0.86 and
-/// 0.64 at 2.5e-5 s.) Asserted: (a) > 0.7 and (a) − (b) > 0.15 (measured gap 0.38). The
+/// 0.64 at 2.5e-5 s.) Asserted: (a) > 0.7 and (a) − (b) > 0.15 (measured gap 0.37). The
 /// maximum alone is not asserted: the fastest orders are now 23 (97.6 Hz) at 60 km/h and 19
 /// (100.8 Hz) at 75 km/h, but before the sub-grid two families grew at nearly the same rate
 /// at 60 km/h (order 16 at 67.9 Hz, near the 67.3 Hz first torsion, and orders 22–23) and
@@ -171,11 +172,11 @@ fn fastest_growing_high_order_follows_a_fixed_frequency() {
 
 /// The same finding as a growth rate: at 70 km/h the fastest growth of orders 16–25 with the
 /// flexible wheelset (Model-I) is far above the rigid wheelset's (Model-II), whose orders
-/// 18–25 do not grow at all on a smooth track. Measured: Model-I 8.3e-2 per iteration,
-/// Model-II 3.1e-2 (7.7e-2 and 2.3e-2 before the implicit creep correction used the wheel's
-/// velocity increment, session 7; 3.3e-2 and 1.3e-2 before the wear's slip-zone sub-grid);
+/// 18–25 do not grow at all on a smooth track. Measured: Model-I 7.6e-2 per iteration,
+/// Model-II 2.8e-2 (7.7e-2 and 2.3e-2 before session 7's implicit creep correction with the
+/// wheel's velocity increment; 3.3e-2 and 1.3e-2 before the wear's slip-zone sub-grid);
 /// asserted with a factor 1.5 (measured 2.7). Model-II's orders 18–25 decay: their largest
-/// rate is −5.2e-3 (−1.1e-2 before; asserted < 0).
+/// rate is −7.1e-3 (−1.1e-2 before; asserted < 0).
 #[test]
 fn flexible_wheelset_growth_rate_of_orders_16_to_25() {
     let g1 = growth_ratio("paper-flat-model-i", 70.0);
@@ -194,10 +195,10 @@ fn flexible_wheelset_growth_rate_of_orders_16_to_25() {
 /// (Model-I and -III) and not with the rail's alone (Model-II). With both flexibilities
 /// (Model-III) the effect is weaker than on the lumped track (the modal rail's compliance in
 /// series with the wheelset's modes), but it remains: at 70 km/h on the smooth track
-/// Model-III's fastest rate over orders 18–21 is +2.7e-2 per iteration, Model-II's −5.2e-3
-/// (all four decay), Model-I's +8.3e-2 (before session 7's implicit creep correction with the
+/// Model-III's fastest rate over orders 18–21 is +2.4e-2 per iteration, Model-II's −7.1e-3
+/// (all four decay), Model-I's +7.6e-2 (before session 7's implicit creep correction with the
 /// wheel's increment: +2.0e-2, −1.1e-2, +7.7e-2). Asserted: Model-III's is positive and
-/// above Model-II's by at least 1e-2 (measured 3.2e-2). On the class-5 track of the Figure 13 runs
+/// above Model-II's by at least 1e-2 (measured 3.1e-2). On the class-5 track of the Figure 13 runs
 /// the irregularity-driven growth is larger than this difference (seed-figures.md).
 #[test]
 fn wheelset_flexibility_grows_orders_18_to_21_with_flexible_rails() {
@@ -216,12 +217,11 @@ fn wheelset_flexibility_grows_orders_18_to_21_with_flexible_rails() {
 /// Seed §3.3: the 7th–8th orders (30–40 Hz at 70 km/h: the P2 resonance, 34 Hz here, and the
 /// sleeper passing) grow with the rail's flexibility (Model-II, -III) and not with the
 /// wheelset's alone (Model-I). One iteration at 70 km/h on the smooth track, fastest growth
-/// rate of orders 7–8: Model-I +2.1e-2 per iteration, Model-II +5.0e-2, Model-III +2.4e-2
+/// rate of orders 7–8: Model-I +8.8e-3 per iteration, Model-II +4.6e-2, Model-III +2.0e-2
 /// (before session 7's implicit creep correction with the wheel's increment: +8.2e-3,
-/// +3.8e-2, +1.3e-2). Asserted: Model-II above twice Model-I (measured 2.3×), Model-III above
-/// Model-I (measured 1.13×: with the wheel's increment in the correction Model-I's orders
-/// 7–8 grow 2.6× faster than before, the rail-flexible models' 1.3–1.8×, so Model-III's edge
-/// over Model-I is thin; not tuned).
+/// +3.8e-2, +1.3e-2; with the whole wheel increment, θ = 1, Model-I's were 2.1e-2, the
+/// lumped track's first-order error). Asserted: Model-II above twice Model-I (measured 5.2×),
+/// Model-III above Model-I (measured 2.2×).
 #[test]
 fn rail_flexibility_grows_orders_7_to_8() {
     let max = |g: &[f64]| g[6..8].iter().cloned().fold(f64::MIN, f64::max);
