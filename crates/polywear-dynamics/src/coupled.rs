@@ -2375,6 +2375,25 @@ mod tests {
         }
     }
 
+    /// The friction clamp of the implicit creep correction, on exact cases (the corrected
+    /// force `f + s d` on the circle |·| = μN).
+    #[test]
+    fn friction_clamp_keeps_the_corrected_force_within_mu_n() {
+        // inside the limit: the correction is kept whole
+        assert_eq!(friction_clamp([3e4, 0.0], [1e4, 0.0], 6e4), 1.0);
+        // along the force: |3e4 + s·6e4| = 6e4 → s = 0.5 (exact)
+        assert_eq!(friction_clamp([3e4, 0.0], [6e4, 0.0], 6e4), 0.5);
+        // across it: |(3e4, s·8e4)| = 5e4 → s = 0.5 (3-4-5)
+        let s = friction_clamp([3e4, 0.0], [0.0, 8e4], 5e4);
+        assert!((s - 0.5).abs() < 1e-15, "{s}");
+        // a correction back toward zero is never clamped
+        assert_eq!(friction_clamp([5e4, 0.0], [-9e4, 0.0], 5e4), 1.0);
+        // an explicit force already at the limit may not grow
+        let s = friction_clamp([5e4, 0.0], [1e3, 2e3], 5e4);
+        let g = (5e4 + s * 1e3_f64).hypot(s * 2e3);
+        assert!(g <= 5e4 * (1.0 + 1e-12), "{g}");
+    }
+
     /// The creep damping's saturation factor: 1 in the linear regime (|T| = |T_lin| ≪ μN);
     /// in full slip (|T| = μN) the secant μN/|T_lin| (the across-direction slope); a patch
     /// under spin whose force is far below the linear one at low friction use (|T| = 0.24
