@@ -1485,13 +1485,15 @@ impl CoupledSystem {
             return;
         }
         // the wheel's generalized forces of a unit force along x and along t at each member
+        // (nonzero only on its wheelset's rigid and modal coordinates, which alone are
+        // cleared and summed)
         let nv = self.vehicle.n_dof;
-        ws.unit_gf.clear();
-        ws.unit_gf.resize(2 * n * nv, 0.0);
+        ws.unit_gf.resize(2 * n_c * nv, 0.0);
         for p in 0..n {
             let wi = ws.members[p];
             let l = self.creep_links[wi];
             let point = WheelsetPoint::wheel(Side::BOTH[l.side]);
+            let body = &self.vehicle.wheelsets[wi / 2];
             for dir in 0..2 {
                 let e = if dir == 0 {
                     [1.0, 0.0, 0.0]
@@ -1499,6 +1501,8 @@ impl CoupledSystem {
                     [0.0, l.cos_g, l.sin_g]
                 };
                 let g = &mut ws.unit_gf[(2 * p + dir) * nv..(2 * p + dir + 1) * nv];
+                g[body.rigid_dof..body.rigid_dof + 6].fill(0.0);
+                body.modes.iter().for_each(|m| g[m.dof] = 0.0);
                 self.vehicle
                     .generalized_force_at(wi / 2, point, l.offset, e, [0.0; 3], g);
             }
@@ -1529,15 +1533,17 @@ impl CoupledSystem {
                         + la.lever_m * lb.lever_m * w[3];
                 }
                 if wp / 2 == wq / 2 {
+                    let body = &self.vehicle.wheelsets[wp / 2];
                     for (dir, t) in tot[2..].iter_mut().enumerate() {
                         let gp = &ws.unit_gf[(2 * p + dir) * nv..(2 * p + dir + 1) * nv];
                         let gq = &ws.unit_gf[(2 * q + dir) * nv..(2 * q + dir + 1) * nv];
-                        *t += gp
-                            .iter()
-                            .zip(gq)
-                            .zip(inv_m)
-                            .map(|((a, b), m)| a * b * m)
-                            .sum::<f64>();
+                        let r = body.rigid_dof..body.rigid_dof + 6;
+                        *t += r.map(|i| gp[i] * gq[i] * inv_m[i]).sum::<f64>()
+                            + body
+                                .modes
+                                .iter()
+                                .map(|m| gp[m.dof] * gq[m.dof] * inv_m[m.dof])
+                                .sum::<f64>();
                     }
                 }
                 ws.w_total[p * n + q] = tot;
