@@ -43,7 +43,10 @@
 //! History (Model-III, default contact): 0.62 in session 2 (Δt = 5e-5 s, rail modes to
 //! 3 kHz, 100 Hz rail-velocity filter), 1.4 in session 4 (Δt = 1e-4 s with the implicit
 //! rail-head creep, 2 kHz, span count even and 7-smooth), 0.84–0.93 with the wear's
-//! slip-zone sub-grid (session 5 on; 0.96 on a quiet machine in session 6). A binary built
+//! slip-zone sub-grid (session 5 on; 0.96 on a quiet machine in session 6); session 7's
+//! implicit creep correction on the relative increment costs about 4 % more (perf: the
+//! correction, the second vehicle evaluation and the wheel's receptances 6.0 % of a polygon
+//! pass against 2.2 %). A binary built
 //! with `-C target-cpu=native` is about 11 % faster (1.07) with byte-identical results (user
 //! guide, Installation). Where the time goes
 //! (perf, Model-III polygon pass, default contact): FASTSIM ≈ 34 % (the sub-grid's march 14 %,
