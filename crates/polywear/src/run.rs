@@ -200,8 +200,9 @@ pub fn pass_options(sc: &Scenario, channels: Vec<String>) -> PassOptions {
 /// rail head with c ∝ 1/V, and the implicit correction is linearised (Kalker's coefficient
 /// with a saturation factor), so what it leaves of the explicit loop grows as Δt/V:
 /// measured at Δt = 1e-4 s with the contacts of a rail solved together, no limit cycle at
-/// the Nyquist frequency at 3–120 km/h on the modal rail, weak ones (1e-5–1e-4) below
-/// 40 km/h on the lumped track; keeping Δt/V at its 40 km/h value removes those.
+/// the Nyquist frequency at 3–120 km/h on the modal rail, weak ones (1e-5–2e-4, session 7's
+/// correction included) below 40 km/h on the lumped track; keeping Δt/V at its 40 km/h value
+/// removes those.
 pub fn pass_time_step_s(sc: &Scenario) -> f64 {
     let dt = sc.simulation.time_step_s;
     let v_ref = sc.simulation.step_scaling_speed_kmh;
