@@ -57,6 +57,24 @@ fn try_pass_at(
     traction_nm: f64,
     revolutions: u32,
 ) -> Result<(Vec<f64>, Vec<f64>), polywear_dynamics::DynamicsError> {
+    let opts = PassOptions {
+        speed_kmh,
+        time_step_s: dt,
+        revolutions,
+        implicit_rail_creep: implicit,
+        channels: vec!["creepage_y_1l".into(), "creepage_x_1l".into()],
+        ..PassOptions::default()
+    };
+    let mut sys = model_ii_system(traction_nm, opts);
+    let mut rec = ChannelRecorder::default();
+    sys.run_pass(&[], &mut rec)?;
+    Ok((rec.column(0), rec.column(1)))
+}
+
+/// The default locomotive with rigid wheelsets and `traction_nm` per wheelset on the modal
+/// track (rails to 2 kHz, smooth), Model-II, with `opts` (0.2 s settling and the rail's
+/// velocity unfiltered imposed).
+fn model_ii_system(traction_nm: f64, opts: PassOptions) -> CoupledSystem {
     let tp = TrackParams {
         irregularity_class: 0,
         cutoff_frequency_hz: 2000.0,
@@ -68,18 +86,13 @@ fn try_pass_at(
     };
     let vehicle = VehicleModel::rigid(&loco, &WheelsetParams::default()).unwrap();
     let opts = PassOptions {
-        speed_kmh,
-        time_step_s: dt,
-        revolutions,
         settle_time_s: 0.2,
         rail_lateral_velocity_filter_hz: 0.0,
-        implicit_rail_creep: implicit,
-        channels: vec!["creepage_y_1l".into(), "creepage_x_1l".into()],
-        ..PassOptions::default()
+        ..opts
     };
     let len = required_track_length_m(&vehicle, &tp, &opts).unwrap();
     let track = Box::new(ModalTrack::new(&tp, len).unwrap());
-    let mut sys = CoupledSystem::new(
+    CoupledSystem::new(
         Flexibility::II,
         vehicle,
         track,
@@ -87,44 +100,22 @@ fn try_pass_at(
         Box::new(SmoothTrack),
         opts,
     )
-    .unwrap();
-    let mut rec = ChannelRecorder::default();
-    sys.run_pass(&[], &mut rec)?;
-    Ok((rec.column(0), rec.column(1)))
+    .unwrap()
 }
 
 /// A Model-II pass at 70 km/h and step `dt` with every wheel carrying [`Polygon`] of order 20
 /// (98.9 Hz), 30 µm: the amplitude of the lateral creepage at the passing frequency on wheels
 /// 1l and 1r over the pass's second half (least-squares fit of a sinusoid).
 fn polygon_creepage_amplitudes(dt: f64) -> [f64; 2] {
-    let tp = TrackParams {
-        irregularity_class: 0,
-        cutoff_frequency_hz: 2000.0,
-        ..TrackParams::default()
-    };
-    let vehicle =
-        VehicleModel::rigid(&LocomotiveParams::default(), &WheelsetParams::default()).unwrap();
     let speed_kmh = 70.0;
     let opts = PassOptions {
         speed_kmh,
         time_step_s: dt,
         revolutions: 3,
-        settle_time_s: 0.2,
-        rail_lateral_velocity_filter_hz: 0.0,
         channels: vec!["creepage_y_1l".into(), "creepage_y_1r".into()],
         ..PassOptions::default()
     };
-    let len = required_track_length_m(&vehicle, &tp, &opts).unwrap();
-    let track = Box::new(ModalTrack::new(&tp, len).unwrap());
-    let mut sys = CoupledSystem::new(
-        Flexibility::II,
-        vehicle,
-        track,
-        Box::new(s1002_chn60(&tp)),
-        Box::new(SmoothTrack),
-        opts,
-    )
-    .unwrap();
+    let mut sys = model_ii_system(0.0, opts);
     let poly = Polygon {
         order: 20.0,
         amplitude_m: 30e-6,
@@ -167,7 +158,7 @@ fn mean(s: &[f64]) -> f64 {
 /// At Δt = 1e-4 s, explicit: the lateral creepage locks into a limit cycle at the Nyquist
 /// frequency (amplitude 8.7e-2 over the last 2000 steps before the pass's own check was
 /// added, larger than the creepage itself), which the pass now stops with an error naming
-/// the cycle; implicit: none (measured 8.8e-11, round-off on the smooth track). Asserted:
+/// the cycle; implicit: none (measured 1.2e-10, round-off on the smooth track). Asserted:
 /// the explicit pass fails with the Nyquist cause, the implicit one's Nyquist amplitude is
 /// below 5e-8, far below the check's 1e-5 floor.
 #[test]
@@ -187,8 +178,8 @@ fn explicit_rail_creep_is_unstable_at_1e_4_s_and_the_implicit_correction_is_not(
 /// shared by the wheels); the correction acts only on changes of the rail's velocity, so
 /// the mean creepage must not depend on it beyond the step's own error. Compared: at
 /// 1e-4 s and at 2.5e-5 s, where the correction is four times smaller (c_a ∝ Δt). Measured:
-/// mean ξ of wheel 1l over the second half of the pass −7.9465e-4 and −7.9466e-4, 1.3e-5
-/// apart relatively; asserted 1 % (a correction that biased the steady force by its own
+/// mean ξ of wheel 1l over the second half of the pass −7.9740e-4 and −7.9741e-4, 1.3e-5
+/// apart relatively (−7.9465e-4 and −7.9466e-4 before session 7's correction); asserted 1 % (a correction that biased the steady force by its own
 /// size, c·Δ with Δ the explicit increment, would move it by the ratio of the two steps).
 #[test]
 fn steady_traction_creepage_is_not_changed_by_the_correction() {
@@ -209,7 +200,8 @@ fn steady_traction_creepage_is_not_changed_by_the_correction() {
 /// and 1e-4 s locked all four wheels on a rail into an in-phase Nyquist cycle (amplitude
 /// 2.5e-3 in the lateral creepage; each contact's corrected rail acceleration came out twice
 /// its own prediction, the rest from its neighbours' corrections) and stopped with the
-/// cycle's error. Coupled: measured below 1e-10 (round-off on the smooth track); asserted
+/// cycle's error. Coupled: measured 1.1e-10 at 40 km/h and 5e-11 at 20 km/h (round-off on
+/// the smooth track); asserted
 /// below 5e-8 as above, and the pass must succeed at 20 km/h too (c ∝ 1/V twice as large).
 #[test]
 fn the_contacts_of_a_rail_solved_together_are_stable_at_low_speed() {
