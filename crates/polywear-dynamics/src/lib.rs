@@ -107,8 +107,9 @@
 //! saturation `|T|/|T_lin|` and the Johnson–Vermeulen tangent `(1 − |T|/μN)^{2/3}` (the
 //! secant alone under-estimates the slope of a non-Hertzian patch under spin). At 1e-4 s the
 //! seed's cases run without a Nyquist cycle at 3–120 km/h on the modal rail; the lumped
-//! track (heavier rail bodies, the wheel's own compliance not in the solve) has weak ones
-//! below 40 km/h, so the scenario layer scales the step by V/40 km/h there. Every pass
+//! track (heavier rail bodies, the wheel's share θ ≈ 0.3 of its increment) has weak ones
+//! below 40 km/h (up to 1.6e-4 at 20 km/h), so the scenario layer scales the step by
+//! V/40 km/h there. Every pass
 //! checks each wheel's lateral creepage for a phase-coherent Nyquist component
 //! (`PassSummary::warnings` above 1e-5, an error above 1e-3).
 //!
