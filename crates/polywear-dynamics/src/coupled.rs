@@ -626,8 +626,10 @@ struct CreepWork {
 
 /// Solve the dense `n × n` system `mat · z = rhs` (row-major) in place by Gaussian
 /// elimination with partial pivoting; `rhs` becomes `z`. The implicit creep matrices
-/// `I + c_a W C` (W positive semi-definite, C ≥ 0 diagonal) are non-singular; a zero pivot
-/// (impossible for them) leaves that unknown at zero.
+/// `I + c_a (W + Θ W_wheel) C` are non-singular for Θ = 0 or I (W positive semi-definite,
+/// C ≥ 0 diagonal); with 0 < θ_p < 1 row by row that argument does not hold in general, but
+/// the wheel's receptance is far below the rail head's and the matrix stays near I + c_a W C.
+/// A zero pivot leaves that unknown at zero.
 fn solve_dense_in_place(mat: &mut [f64], rhs: &mut [f64], n: usize) {
     for k in 0..n {
         let piv = (k..n)
@@ -1550,10 +1552,13 @@ impl CoupledSystem {
                 ws.w_total[q * n + p] = tot;
             }
         }
-        // longitudinal (x) and tangent (t) systems, (I + c_a W C) r = Δ*_rail − Δ*_wheel,
-        // for the increments r of the rail's velocity relative to the wheel's: the creep
-        // force responds to the relative velocity, and a wheel and rail head that move
-        // together (the rail head follows the wheel up to kilohertz) do not change it
+        // longitudinal (x) and tangent (t) systems, (I + c_a (W + Θ W_wheel) C) r =
+        // Δ*_rail − Θ Δ*_wheel (θ_p on row p), for the increments r of the rail's velocity
+        // relative to the share θ of the wheel's: the creep force responds to the relative
+        // velocity, and a wheel and a light rail head that move together (the modal rail
+        // head follows the wheel up to kilohertz) do not change it. Left out: the change of
+        // the rolling radius over the step (−ω Δr_c in x, from the shift and the polygon) and
+        // the x–t coupling of the flexible modes' receptance
         for dir in 0..2 {
             ws.mat.clear();
             ws.rhs.clear();
@@ -2115,10 +2120,6 @@ impl NyquistMonitor {
     }
 }
 
-/// Saturation factor of the rail-head creep damping (1 linear, → 0 in full slip): the
-/// larger of the secant `|T|/|T_lin|` and the Johnson–Vermeulen tangent
-/// `(1 − |T|/(μN))^(2/3)` (of `F/μN = 1 − (1 − u/3)³`, `u = k s/(μN)`; Johnson & Vermeulen
-/// 1964), capped at 1.
 /// The factor `s ∈ [0, 1]` of a creep force correction `d` (on the wheel, `[x, t]`, N) that
 /// keeps the corrected force `f + s d` within the friction limit `mu_n` (Coulomb): 1 when
 /// `|f + d| ≤ μN`, else the root of `|f + s d| = max(μN, |f|)`.
@@ -2135,6 +2136,10 @@ fn friction_clamp(f: [f64; 2], d: [f64; 2], mu_n: f64) -> f64 {
     ((-fd + disc.sqrt()) / dd).clamp(0.0, 1.0)
 }
 
+/// Saturation factor of the rail-head creep damping (1 linear, → 0 in full slip): the
+/// larger of the secant `|T|/|T_lin|` and the Johnson–Vermeulen tangent
+/// `(1 − |T|/(μN))^(2/3)` (of `F/μN = 1 − (1 − u/3)³`, `u = k s/(μN)`; Johnson & Vermeulen
+/// 1964), capped at 1.
 fn creep_damping_saturation(t_force_n: f64, t_linear_n: f64, mu_n: f64) -> f64 {
     let secant = if t_linear_n > 0.0 {
         t_force_n / t_linear_n
