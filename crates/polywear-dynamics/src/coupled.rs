@@ -601,6 +601,17 @@ impl CreepLink {
     fn t_of_wheel(&self, v: [f64; 3]) -> f64 {
         self.cos_g * v[1] + self.sin_g * v[2]
     }
+
+    /// The wheel's contact point and the unit direction x (`dir` 0) or t (1), as
+    /// [`VehicleModel::wheelset_cross_inverse_mass`] takes them.
+    fn wheel_direction(&self, dir: usize) -> (WheelsetPoint, [f64; 3], [f64; 3]) {
+        let e = if dir == 0 {
+            [1.0, 0.0, 0.0]
+        } else {
+            [0.0, self.cos_g, self.sin_g]
+        };
+        (WheelsetPoint::wheel(Side::BOTH[self.side]), self.offset, e)
+    }
 }
 
 /// Buffers of the implicit rail-head creep solve (no allocation after the first step).
@@ -615,8 +626,6 @@ struct CreepWork {
     /// The rail's and the wheel's inverse cross masses along `[x, t]` between the members,
     /// `[rail x, rail t, wheel x, wheel t]`.
     w_total: Vec<[f64; 4]>,
-    /// The wheel's generalized forces of unit forces along x and t at each member.
-    unit_gf: Vec<f64>,
     /// Dense system matrix and right-hand side (then solution).
     mat: Vec<f64>,
     rhs: Vec<f64>,
@@ -803,9 +812,12 @@ pub struct CoupledSystem {
     /// projected on that step's directions.
     creep_prev_acc: Vec<[f64; 4]>,
     /// Per wheel: the wheel's acceleration at the contact under the explicit forces of the
-    /// step being computed, track frame `[x, y, z]` (m/s²), and the slip velocity of the
-    /// yaw angle's rate, `−ω r_c ψ̇` (m/s²): the wheel's side of the creepage's increment.
-    creep_wheel_acc: Vec<[f64; 4]>,
+    /// step being computed, track frame `[x, y, z]` (m/s²): with `creep_yaw_slip_rate`, the
+    /// wheel's side of the creepage's increment.
+    creep_wheel_acc: Vec<[f64; 3]>,
+    /// Per wheel: the rate of the yaw angle's slip term, `−ω r_c ψ̇` (m/s²), of the step
+    /// being computed.
+    creep_yaw_slip_rate: Vec<f64>,
     /// Per wheel: the wheel's final acceleration at the contact of the last evaluation (the
     /// a_{n−1} of the wheel's velocity update), `[x, y, z]`.
     creep_prev_wheel_acc: Vec<[f64; 3]>,
@@ -909,7 +921,8 @@ impl CoupledSystem {
             update_filters: true,
             creep_links: vec![CreepLink::default(); 2 * n_w],
             creep_prev_acc: vec![[0.0; 4]; 2 * n_w],
-            creep_wheel_acc: vec![[0.0; 4]; 2 * n_w],
+            creep_wheel_acc: vec![[0.0; 3]; 2 * n_w],
+            creep_yaw_slip_rate: vec![0.0; 2 * n_w],
             creep_prev_wheel_acc: vec![[0.0; 3]; 2 * n_w],
             velocity_coefficients: (options.time_step_s, 0.0),
             correction_loads: Vec::with_capacity(2 * n_w),
@@ -1486,29 +1499,6 @@ impl CoupledSystem {
         if n == 0 {
             return;
         }
-        // the wheel's generalized forces of a unit force along x and along t at each member
-        // (nonzero only on its wheelset's rigid and modal coordinates, which alone are
-        // cleared and summed)
-        let nv = self.vehicle.n_dof;
-        ws.unit_gf.resize(2 * n_c * nv, 0.0);
-        for p in 0..n {
-            let wi = ws.members[p];
-            let l = self.creep_links[wi];
-            let point = WheelsetPoint::wheel(Side::BOTH[l.side]);
-            let body = &self.vehicle.wheelsets[wi / 2];
-            for dir in 0..2 {
-                let e = if dir == 0 {
-                    [1.0, 0.0, 0.0]
-                } else {
-                    [0.0, l.cos_g, l.sin_g]
-                };
-                let g = &mut ws.unit_gf[(2 * p + dir) * nv..(2 * p + dir + 1) * nv];
-                g[body.rigid_dof..body.rigid_dof + 6].fill(0.0);
-                body.modes.iter().for_each(|m| g[m.dof] = 0.0);
-                self.vehicle
-                    .generalized_force_at(wi / 2, point, l.offset, e, [0.0; 3], g);
-            }
-        }
         // W_pq: the rail's Φ(x_p)ᵀM⁻¹Φ(x_q) (same rail; also kept per direction
         // `[x, y, z, roll]` for the corrected accelerations) plus the wheel's J_p M_v⁻¹ J_qᵀ
         // (same wheelset), along `[x, t]`
@@ -1516,7 +1506,6 @@ impl CoupledSystem {
         ws.w.resize(n * n, [0.0; 4]);
         ws.w_total.clear();
         ws.w_total.resize(n * n, [0.0; 4]);
-        let inv_m = &self.vehicle.inv_mass;
         for p in 0..n {
             for q in p..n {
                 let (wp, wq) = (ws.members[p], ws.members[q]);
@@ -1535,17 +1524,12 @@ impl CoupledSystem {
                         + la.lever_m * lb.lever_m * w[3];
                 }
                 if wp / 2 == wq / 2 {
-                    let body = &self.vehicle.wheelsets[wp / 2];
                     for (dir, t) in tot[2..].iter_mut().enumerate() {
-                        let gp = &ws.unit_gf[(2 * p + dir) * nv..(2 * p + dir + 1) * nv];
-                        let gq = &ws.unit_gf[(2 * q + dir) * nv..(2 * q + dir + 1) * nv];
-                        let r = body.rigid_dof..body.rigid_dof + 6;
-                        *t += r.map(|i| gp[i] * gq[i] * inv_m[i]).sum::<f64>()
-                            + body
-                                .modes
-                                .iter()
-                                .map(|m| gp[m.dof] * gq[m.dof] * inv_m[m.dof])
-                                .sum::<f64>();
+                        *t = self.vehicle.wheelset_cross_inverse_mass(
+                            wp / 2,
+                            la.wheel_direction(dir),
+                            lb.wheel_direction(dir),
+                        );
                     }
                 }
                 ws.w_total[p * n + q] = tot;
@@ -1572,11 +1556,10 @@ impl CoupledSystem {
                 } else {
                     // the yaw angle's slip term −ω r_c ψ changes by −ω r_c ψ̇ Δt over
                     // the step (Δt = c_a − c_p in Zhai's update)
-                    let aw3 = [aw[0], aw[1], aw[2]];
                     (
                         c_a * lp.t_of(a) - c_p * lp.t_of(pr),
-                        c_a * lp.t_of_wheel(aw3) - c_p * lp.t_of_wheel(pw)
-                            + (c_a - c_p) * lp.cos_g * aw[3],
+                        c_a * lp.t_of_wheel(aw) - c_p * lp.t_of_wheel(pw)
+                            + (c_a - c_p) * lp.cos_g * self.creep_yaw_slip_rate[wi],
                     )
                 };
                 // the share θ of the wheel's increment: k/(1 + k), k = c_a c W_rail the
@@ -1682,7 +1665,8 @@ impl CoupledSystem {
                 self.creep_prev_wheel_acc[wi] = a;
             } else {
                 let d = self.vehicle.wheelsets[w].rigid_dof;
-                self.creep_wheel_acc[wi] = [a[0], a[1], a[2], -l.omega_rc_m_s * vv[d + 5]];
+                self.creep_wheel_acc[wi] = a;
+                self.creep_yaw_slip_rate[wi] = -l.omega_rc_m_s * vv[d + 5];
             }
         }
     }
@@ -1749,7 +1733,8 @@ impl CoupledSystem {
         self.rail_vy_filtered.iter_mut().for_each(|v| *v = 0.0);
         self.rail_vx_filtered.iter_mut().for_each(|v| *v = 0.0);
         self.creep_prev_acc.iter_mut().for_each(|a| *a = [0.0; 4]);
-        self.creep_wheel_acc.iter_mut().for_each(|a| *a = [0.0; 4]);
+        self.creep_wheel_acc.iter_mut().for_each(|a| *a = [0.0; 3]);
+        self.creep_yaw_slip_rate.iter_mut().for_each(|a| *a = 0.0);
         self.creep_prev_wheel_acc
             .iter_mut()
             .for_each(|a| *a = [0.0; 3]);

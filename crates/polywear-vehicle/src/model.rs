@@ -923,6 +923,47 @@ impl VehicleModel {
         ks
     }
 
+    /// The wheelset's inverse cross mass between two of its points: the acceleration along
+    /// unit direction `b.2` at point `b.0` (displaced by `b.1`, m) per unit force along `a.2`
+    /// at point `a.0` (displaced by `a.1`), `J_b M⁻¹ J_aᵀ` over the wheelset's rigid and
+    /// modal coordinates (the mass matrix is diagonal; the rows are those of
+    /// [`VehicleModel::generalized_force_at`]), 1/kg. Symmetric in `a` and `b`. What the
+    /// implicit rail-head creep correction needs of the wheel, as
+    /// `TrackModel::cross_inverse_mass` of the rail. No allocation.
+    pub fn wheelset_cross_inverse_mass(
+        &self,
+        wheelset: usize,
+        a: (WheelsetPoint, [f64; 3], [f64; 3]),
+        b: (WheelsetPoint, [f64; 3], [f64; 3]),
+    ) -> f64 {
+        let ws = &self.wheelsets[wheelset];
+        let d = ws.rigid_dof;
+        // rigid rows: the force on x, y, z and the moment r × e on roll, spin, yaw
+        let rigid = |(p, o, e): (WheelsetPoint, [f64; 3], [f64; 3])| {
+            let p0 = ws.point_offset(p);
+            let r = [p0[0] + o[0], p0[1] + o[1], p0[2] + o[2]];
+            let m = cross(r, e);
+            [e[0], e[1], e[2], m[0], m[1], m[2]]
+        };
+        let (ga, gb) = (rigid(a), rigid(b));
+        let mut w: f64 = (0..6).map(|i| ga[i] * gb[i] * self.inv_mass[d + i]).sum();
+        // modal rows: ψ_k(P)·e + ψ_k^rot(P)·(o × e)
+        let (oa, ob) = (cross(a.1, a.2), cross(b.1, b.2));
+        let row = |s: &[f64; 6], e: [f64; 3], mo: [f64; 3]| {
+            s[0] * e[0] + s[1] * e[1] + s[2] * e[2] + s[3] * mo[0] + s[4] * mo[1] + s[5] * mo[2]
+        };
+        w += ws
+            .modes
+            .iter()
+            .map(|m| {
+                row(&m.shapes[a.0.index()], a.2, oa)
+                    * row(&m.shapes[b.0.index()], b.2, ob)
+                    * self.inv_mass[m.dof]
+            })
+            .sum::<f64>();
+        w
+    }
+
     /// The row of the displacement Jacobian of a wheelset point in direction `dir`
     /// (0 = x, 1 = y, 2 = z), written into `g` (length `n_dof`).
     pub fn point_row(&self, wheelset: usize, point: WheelsetPoint, dir: usize, g: &mut [f64]) {

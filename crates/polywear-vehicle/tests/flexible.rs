@@ -305,3 +305,53 @@ fn wheelset_params_from_toml_reject_unknown_keys() {
     };
     assert_eq!(bad.validate().unwrap_err().key, "modal_damping_ratio");
 }
+
+/// `wheelset_cross_inverse_mass` against the two independent halves of the model: the
+/// generalized force of a unit force (`generalized_force_at`), the accelerations it gives
+/// through the diagonal mass (`M⁻¹ f`), and the kinematics of the other point
+/// (`point_kinematics` with those accelerations as velocities). Both contacts of a
+/// wheelset, x and contact-tangent directions, off-centre contact points; rigid and
+/// flexible wheelsets. Agreement to round-off (1e-12 relative), and symmetry in the points.
+#[test]
+fn wheelset_cross_inverse_mass_is_the_kinematics_of_the_generalized_force() {
+    let (flex, rigid) = models();
+    let (sg, cg) = (0.3_f64.sin(), 0.3_f64.cos());
+    let pa = (WheelsetPoint::WheelLeft, [0.0, 0.004, 0.0], [0.0, cg, sg]);
+    let pb = (
+        WheelsetPoint::WheelRight,
+        [0.0, -0.007, 0.0],
+        [0.0, cg, -sg],
+    );
+    let px = (
+        WheelsetPoint::WheelRight,
+        [0.0, 0.002, 0.0],
+        [1.0, 0.0, 0.0],
+    );
+    for m in [&flex, &rigid] {
+        for (a, b) in [(pa, pb), (pa, pa), (pa, px), (px, px)] {
+            let w = m.wheelset_cross_inverse_mass(1, a, b);
+            let mut g = vec![0.0; m.n_dof];
+            m.generalized_force_at(1, a.0, a.1, a.2, [0.0; 3], &mut g);
+            let acc: Vec<f64> = g.iter().zip(&m.inv_mass).map(|(f, im)| f * im).collect();
+            let x = vec![0.0; m.n_dof];
+            let (_, ab) = m.point_kinematics(&x, &acc, 1, b.0, b.1);
+            let direct = ab[0] * b.2[0] + ab[1] * b.2[1] + ab[2] * b.2[2];
+            let sym = m.wheelset_cross_inverse_mass(1, b, a);
+            println!(
+                "flexible {}: W {w:.6e} 1/kg, direct {direct:.6e}",
+                m.is_flexible()
+            );
+            assert!(
+                (w - direct).abs() <= 1e-12 * direct.abs().max(1e-6),
+                "{w} vs {direct}"
+            );
+            assert!((w - sym).abs() <= 1e-12 * w.abs().max(1e-6), "{w} vs {sym}");
+        }
+    }
+    // the flexible modes add compliance at the tread
+    let (wf, wr) = (
+        flex.wheelset_cross_inverse_mass(1, pa, pa),
+        rigid.wheelset_cross_inverse_mass(1, pa, pa),
+    );
+    assert!(wf > wr && wr > 0.0, "{wf} {wr}");
+}
