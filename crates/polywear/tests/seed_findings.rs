@@ -16,24 +16,40 @@ use std::collections::HashMap;
 /// same iteration (the run is deterministic), and tests needing different cases still run
 /// in parallel.
 fn one_iteration(preset: &str, speed_kmh: f64) -> (WheelPolygon, WheelPolygon) {
+    one_iteration_with_torque(preset, speed_kmh, 0.0)
+}
+
+/// [`one_iteration`] with a traction torque `torque_nm` on every wheelset (N m; < 0 brakes).
+fn one_iteration_with_torque(
+    preset: &str,
+    speed_kmh: f64,
+    torque_nm: f64,
+) -> (WheelPolygon, WheelPolygon) {
     type Cell = std::sync::Arc<std::sync::OnceLock<(WheelPolygon, WheelPolygon)>>;
-    static CACHE: std::sync::OnceLock<std::sync::Mutex<HashMap<(String, u64), Cell>>> =
+    type Key = (String, u64, u64);
+    static CACHE: std::sync::OnceLock<std::sync::Mutex<HashMap<Key, Cell>>> =
         std::sync::OnceLock::new();
     let cell = {
         let mut map = CACHE
             .get_or_init(Default::default)
             .lock()
             .unwrap_or_else(|e| e.into_inner());
-        map.entry((preset.to_string(), speed_kmh.to_bits()))
+        map.entry((preset.to_string(), speed_kmh.to_bits(), torque_nm.to_bits()))
             .or_default()
             .clone()
     };
-    cell.get_or_init(|| compute_one_iteration(preset, speed_kmh))
+    cell.get_or_init(|| compute_one_iteration(preset, speed_kmh, torque_nm))
         .clone()
 }
 
-fn compute_one_iteration(preset: &str, speed_kmh: f64) -> (WheelPolygon, WheelPolygon) {
+fn compute_one_iteration(
+    preset: &str,
+    speed_kmh: f64,
+    torque_nm: f64,
+) -> (WheelPolygon, WheelPolygon) {
+    let t = format!("{torque_nm:?}");
     let o: Vec<String> = vec![
+        format!("vehicle.traction_torque_nm=[{t}, {t}, {t}, {t}]"),
         "track.irregularity_class=0".into(),
         "evolution.iterations=1".into(),
         "evolution.pass_revolutions=6".into(),
@@ -98,7 +114,12 @@ fn flexible_wheelset_grows_orders_16_to_25_more() {
 /// out-of-roundness relative to the current harmonic, `Re(ΔZ_n / Z_n)` (> 0: the order grows),
 /// for wheel 1l on a smooth track from the seed's flat, at `speed_kmh`.
 fn growth_ratio(preset: &str, speed_kmh: f64) -> Vec<f64> {
-    let (before, change) = one_iteration(preset, speed_kmh);
+    growth_ratio_with_torque(preset, speed_kmh, 0.0)
+}
+
+/// [`growth_ratio`] under a traction torque on every wheelset, N m.
+fn growth_ratio_with_torque(preset: &str, speed_kmh: f64, torque_nm: f64) -> Vec<f64> {
+    let (before, change) = one_iteration_with_torque(preset, speed_kmh, torque_nm);
     let sc = spectrum(&change, 40).unwrap();
     let sz = spectrum(&before, 40).unwrap();
     (0..40)
@@ -234,4 +255,56 @@ fn rail_flexibility_grows_orders_7_to_8() {
         "Model-II {m2:.2e} vs Model-I {m1:.2e}"
     );
     assert!(m3 > m1, "Model-III {m3:.2e} vs Model-I {m1:.2e}");
+}
+
+/// Why Model-II's orders 16–25 grow on the class-5 track (seed-figures.md, Figure 14) but
+/// not on the smooth one: on a smooth tangent track without traction the steady creepages
+/// vanish, the slip zones are slivers at the trailing edges and the polygon's wear is of
+/// second order in the creepage it drives; a steady creepage (traction here, the
+/// irregularity's kinematics on the class-5 track) opens the slip zone and the wear then
+/// follows the dynamic normal force. The rigid wheelset on the modal rail has its coupled
+/// wheel–track resonance at 80–90 Hz (the force per unit roughness of
+/// `polywear-dynamics/tests/track_receptance.rs` peaks at 90 Hz): above it the force lags
+/// the roughness and its orders grow. Model-II, smooth track, one iteration from the flat,
+/// 20 kN m traction on every wheelset (about 0.26 of μN per wheel; mean longitudinal
+/// creepage −7.9e-4): measured (wheel 1l) fastest order of 12–30 at 60 km/h 21 (89.1 Hz, +0.58 per
+/// iteration) and at 80 km/h 16 (90.5 Hz, +0.59); at 70 km/h the fastest growth of orders
+/// 16–25 is +0.55 per iteration with traction against +0.028 without. Asserted: at both speeds the fastest order's passing frequency
+/// lies in 75–100 Hz (the resonance, ±15 %: the operating point moves with the speed), the
+/// orders differ (a fixed frequency, not a fixed wavelength), and the traction multiplies
+/// the fastest growth of orders 16–25 at 70 km/h by more than 3 (measured 20).
+#[test]
+fn steady_creepage_grows_the_rigid_wheelset_track_resonance() {
+    let c = 3.927;
+    let torque = 20e3;
+    let mut orders = Vec::new();
+    for v in [60.0, 80.0] {
+        let g = growth_ratio_with_torque("paper-flat-model-ii", v, torque);
+        let (i, gmax) =
+            (11..30)
+                .map(|i| (i, g[i]))
+                .fold((0, f64::MIN), |a, b| if b.1 > a.1 { b } else { a });
+        let n = i + 1;
+        let f = n as f64 * v / 3.6 / c;
+        eprintln!("Model-II, {torque} N m, {v} km/h: fastest order of 12-30 {n} ({f:.1} Hz, {gmax:.3} per iteration)");
+        assert!(gmax > 0.0);
+        assert!(
+            (75.0..=100.0).contains(&f),
+            "fastest order {n} at {v} km/h is at {f:.1} Hz, outside the wheel-track resonance's 75-100 Hz"
+        );
+        orders.push(n);
+    }
+    assert_ne!(orders[0], orders[1], "the same order at 60 and 80 km/h");
+    let max = |g: &[f64]| g[15..25].iter().cloned().fold(f64::MIN, f64::max);
+    let with = max(&growth_ratio_with_torque(
+        "paper-flat-model-ii",
+        70.0,
+        torque,
+    ));
+    let without = max(&growth_ratio("paper-flat-model-ii", 70.0));
+    eprintln!("Model-II, 70 km/h: fastest growth of orders 16-25 {with:.3} with traction, {without:.3} without");
+    assert!(
+        with > 3.0 * without.max(0.0) && with > 0.0,
+        "traction {with:.3} vs none {without:.3}"
+    );
 }
