@@ -347,6 +347,7 @@ pub fn run(args: &Args) -> CliResult {
             if sc.output.plots {
                 crate::cmd_report::build_report(&out)?;
             }
+            print_warnings(&writer.manifest.warnings);
             eprintln!(
                 "polywear run: {} iterations, results in {}",
                 writer.manifest.iterations_done,
@@ -365,3 +366,20 @@ pub fn run(args: &Args) -> CliResult {
         }
     }
 }
+
+/// The run's warnings on stderr (all of them are in `manifest.json`): the first
+/// [`MAX_PRINTED_WARNINGS`], then how many more there are.
+fn print_warnings(warnings: &[String]) {
+    for w in warnings.iter().take(MAX_PRINTED_WARNINGS) {
+        eprintln!("warning: {w}");
+    }
+    if warnings.len() > MAX_PRINTED_WARNINGS {
+        eprintln!(
+            "warning: … and {} more (manifest.json lists them all)",
+            warnings.len() - MAX_PRINTED_WARNINGS
+        );
+    }
+}
+
+/// Warnings printed on stderr at the end of a run.
+const MAX_PRINTED_WARNINGS: usize = 10;

@@ -1946,6 +1946,17 @@ impl CoupledSystem {
                 "{what}; a smaller simulation.time_step_s removes it"
             ));
         }
+        // the carbody's longitudinal velocity (DOF 0, relative to the nominal speed): under
+        // traction or braking torques with no train to balance them the locomotive
+        // accelerates, and the pass is no longer at operation.speed_kmh
+        let drift = integ.v()[0] / ps.sys.speed_m_s;
+        if drift.abs() > SPEED_DRIFT_WARNING {
+            warnings.push(format!(
+                "the locomotive's speed drifted by {:+.1} % over the pass (carbody {:+.3} m/s): the traction/braking torques (vehicle.traction_torque_nm) are not balanced by a train; add wagons (vehicle.wagons.count) so that the pass runs at operation.speed_kmh",
+                100.0 * drift,
+                integ.v()[0]
+            ));
+        }
         let mean: Vec<[f64; 2]> = (0..n_wheels / 2)
             .map(|w| [sum_n[2 * w] / steps as f64, sum_n[2 * w + 1] / steps as f64])
             .collect();
@@ -2051,6 +2062,10 @@ struct NyquistMonitor {
 
 /// Steps per window of the Nyquist check (25.6 ms at Δt = 1e-4 s).
 const NYQUIST_WINDOW: u32 = 256;
+
+/// Relative drift of the locomotive's speed over a pass above which the pass warns (the
+/// wear is mapped at the nominal speed's passing frequencies).
+const SPEED_DRIFT_WARNING: f64 = 0.01;
 
 /// A Nyquist cycle above this amplitude (the scale of a tangent-track creepage itself) stops
 /// the pass with an error; below it (and above [`NYQUIST_FLOOR`]) it is a warning.

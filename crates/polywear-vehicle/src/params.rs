@@ -327,7 +327,10 @@ pub struct LocomotiveParams {
     pub geometry: LocomotiveGeometry,
     /// Traction (> 0) or braking (< 0) torque on each wheelset (1..4 from the front),
     /// N m, about +y (the sense of the nominal rolling); the reaction acts on that
-    /// wheelset's motor. Default 0 (as in the seed). Allowed −2e5 ..= 2e5 each.
+    /// wheelset's motor. Default 0 (as in the seed). Allowed −2e5 ..= 2e5 each. Nothing
+    /// holds the speed: unless a train (`wagons`) balances the torques the locomotive
+    /// accelerates or decelerates (20 kN m on each wheelset: 13 % over a 10-revolution
+    /// pass, 0.5 % with 50 wagons), and a pass whose speed drifts by more than 1 % warns.
     pub traction_torque_nm: [f64; 4],
     /// Optional wagons (none by default).
     pub wagons: WagonParams,

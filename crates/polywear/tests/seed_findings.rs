@@ -16,16 +16,18 @@ use std::collections::HashMap;
 /// same iteration (the run is deterministic), and tests needing different cases still run
 /// in parallel.
 fn one_iteration(preset: &str, speed_kmh: f64) -> (WheelPolygon, WheelPolygon) {
-    one_iteration_with_torque(preset, speed_kmh, 0.0)
+    one_iteration_with_torque(preset, speed_kmh, 0.0)[0].clone()
 }
 
-/// [`one_iteration`] with a traction torque `torque_nm` on every wheelset (N m; < 0 brakes).
+/// Every wheel's out-of-roundness before and its change (1l, 1r, 2l, ...) in one iteration
+/// as [`one_iteration`]'s, with a traction torque `torque_nm` on every wheelset (N m; < 0
+/// brakes).
 fn one_iteration_with_torque(
     preset: &str,
     speed_kmh: f64,
     torque_nm: f64,
-) -> (WheelPolygon, WheelPolygon) {
-    type Cell = std::sync::Arc<std::sync::OnceLock<(WheelPolygon, WheelPolygon)>>;
+) -> Vec<(WheelPolygon, WheelPolygon)> {
+    type Cell = std::sync::Arc<std::sync::OnceLock<Vec<(WheelPolygon, WheelPolygon)>>>;
     type Key = (String, u64, u64);
     static CACHE: std::sync::OnceLock<std::sync::Mutex<HashMap<Key, Cell>>> =
         std::sync::OnceLock::new();
@@ -46,10 +48,14 @@ fn compute_one_iteration(
     preset: &str,
     speed_kmh: f64,
     torque_nm: f64,
-) -> (WheelPolygon, WheelPolygon) {
+) -> Vec<(WheelPolygon, WheelPolygon)> {
     let t = format!("{torque_nm:?}");
+    // a train of 50 wagons (5000 t) balances the torques: the speed then drifts by 0.5 %
+    // over the pass instead of 13 %
+    let wagons = if torque_nm != 0.0 { 50 } else { 0 };
     let o: Vec<String> = vec![
         format!("vehicle.traction_torque_nm=[{t}, {t}, {t}, {t}]"),
+        format!("vehicle.wagons.count={wagons}"),
         "track.irregularity_class=0".into(),
         "evolution.iterations=1".into(),
         "evolution.pass_revolutions=6".into(),
@@ -57,16 +63,22 @@ fn compute_one_iteration(
         format!("operation.speed_kmh={speed_kmh}"),
     ];
     let loaded = load_scenario(preset, &o).unwrap();
-    let before = initial_state(&loaded).unwrap().polygons[0].clone();
+    let before = initial_state(&loaded).unwrap().polygons;
     let end = evolve(&loaded).unwrap();
-    let d: Vec<f64> = end.polygons[0]
-        .samples_m()
-        .iter()
-        .zip(before.samples_m())
-        .map(|(a, b)| a - b)
-        .collect();
-    let change = WheelPolygon::from_samples(before.circumference_m(), d).unwrap();
-    (before, change)
+    before
+        .into_iter()
+        .zip(&end.polygons)
+        .map(|(b, e)| {
+            let d: Vec<f64> = e
+                .samples_m()
+                .iter()
+                .zip(b.samples_m())
+                .map(|(a, b)| a - b)
+                .collect();
+            let change = WheelPolygon::from_samples(b.circumference_m(), d).unwrap();
+            (b, change)
+        })
+        .collect()
 }
 
 /// rms over the orders `lo..=hi` of the amplitude of the change of wheel 1l at 70 km/h, µm.
@@ -114,19 +126,61 @@ fn flexible_wheelset_grows_orders_16_to_25_more() {
 /// out-of-roundness relative to the current harmonic, `Re(ΔZ_n / Z_n)` (> 0: the order grows),
 /// for wheel 1l on a smooth track from the seed's flat, at `speed_kmh`.
 fn growth_ratio(preset: &str, speed_kmh: f64) -> Vec<f64> {
-    growth_ratio_with_torque(preset, speed_kmh, 0.0)
+    let (before, change) = one_iteration(preset, speed_kmh);
+    growth_of(&before, &change)
 }
 
-/// [`growth_ratio`] under a traction torque on every wheelset, N m.
-fn growth_ratio_with_torque(preset: &str, speed_kmh: f64, torque_nm: f64) -> Vec<f64> {
-    let (before, change) = one_iteration_with_torque(preset, speed_kmh, torque_nm);
-    let sc = spectrum(&change, 40).unwrap();
-    let sz = spectrum(&before, 40).unwrap();
+/// `Re(ΔZ_n / Z_n)` of orders 1..=40 of one wheel.
+fn growth_of(before: &WheelPolygon, change: &WheelPolygon) -> Vec<f64> {
+    let sc = spectrum(change, 40).unwrap();
+    let sz = spectrum(before, 40).unwrap();
     (0..40)
         .map(|i| {
             sc.amplitude_um[i] / sz.amplitude_um[i] * (sc.phase_rad[i] - sz.phase_rad[i]).cos()
         })
         .collect()
+}
+
+/// [`growth_ratio`] averaged over the 8 wheels, under a traction torque on every wheelset
+/// (N m; 0 for none).
+fn mean_growth_ratio_with_torque(preset: &str, speed_kmh: f64, torque_nm: f64) -> Vec<f64> {
+    let wheels = one_iteration_with_torque(preset, speed_kmh, torque_nm);
+    let mut mean = vec![0.0; 40];
+    for (b, c) in &wheels {
+        for (m, g) in mean.iter_mut().zip(growth_of(b, c)) {
+            *m += g / wheels.len() as f64;
+        }
+    }
+    mean
+}
+
+/// Correlation coefficient of two equally long series.
+fn correlation(x: &[f64], y: &[f64]) -> f64 {
+    let n = x.len() as f64;
+    let (mx, my) = (x.iter().sum::<f64>() / n, y.iter().sum::<f64>() / n);
+    let sxy: f64 = x.iter().zip(y).map(|(a, b)| (a - mx) * (b - my)).sum();
+    let sxx: f64 = x.iter().map(|a| (a - mx).powi(2)).sum();
+    let syy: f64 = y.iter().map(|b| (b - my).powi(2)).sum();
+    sxy / (sxx * syy).sqrt()
+}
+
+/// Growth spectra `g_lo` at `v_lo` and `g_hi` at `v_hi` (orders 1..=40) compared over the
+/// orders 12..=40 of `g_lo` whose same-frequency order at `v_hi` is at least 12: the
+/// correlation at the same passing frequency (`g_hi` at order n·v_lo/v_hi, interpolated)
+/// and at the same order (a fixed-wavelength mechanism).
+fn frequency_and_order_correlation(g_lo: &[f64], g_hi: &[f64], v_lo: f64, v_hi: f64) -> (f64, f64) {
+    let at = |m: f64| {
+        let k = (m.floor() as usize).clamp(1, 39);
+        let w = m - k as f64;
+        g_hi[k - 1] * (1.0 - w) + g_hi[k] * w
+    };
+    let orders: Vec<usize> = (12..=40)
+        .filter(|&n| n as f64 * v_lo / v_hi >= 12.0)
+        .collect();
+    let a: Vec<f64> = orders.iter().map(|&n| g_lo[n - 1]).collect();
+    let same_freq: Vec<f64> = orders.iter().map(|&n| at(n as f64 * v_lo / v_hi)).collect();
+    let same_order: Vec<f64> = orders.iter().map(|&n| g_hi[n - 1]).collect();
+    (correlation(&a, &same_freq), correlation(&a, &same_order))
 }
 
 /// Seed Figure 14 and the "fixed-frequency mechanism": the orders that grow are those whose
@@ -159,27 +213,7 @@ fn fastest_growing_high_order_follows_a_fixed_frequency() {
         eprintln!("{v} km/h: fastest order {n} (growth {gmax:.2e} per iteration), {f:.1} Hz");
         assert!(gmax > 0.0, "no order of 12-40 grows at {v} km/h");
     }
-    // g75 at a fractional order m (1-based), linear interpolation
-    let at = |m: f64| {
-        let k = (m.floor() as usize).clamp(1, 39);
-        let w = m - k as f64;
-        g75[k - 1] * (1.0 - w) + g75[k] * w
-    };
-    let orders: Vec<usize> = (12..=40)
-        .filter(|&n| n as f64 * 60.0 / 75.0 >= 12.0)
-        .collect();
-    let a: Vec<f64> = orders.iter().map(|&n| g60[n - 1]).collect();
-    let same_freq: Vec<f64> = orders.iter().map(|&n| at(n as f64 * 60.0 / 75.0)).collect();
-    let same_order: Vec<f64> = orders.iter().map(|&n| g75[n - 1]).collect();
-    let corr = |x: &[f64], y: &[f64]| {
-        let n = x.len() as f64;
-        let (mx, my) = (x.iter().sum::<f64>() / n, y.iter().sum::<f64>() / n);
-        let sxy: f64 = x.iter().zip(y).map(|(a, b)| (a - mx) * (b - my)).sum();
-        let sxx: f64 = x.iter().map(|a| (a - mx).powi(2)).sum();
-        let syy: f64 = y.iter().map(|b| (b - my).powi(2)).sum();
-        sxy / (sxx * syy).sqrt()
-    };
-    let (cf, cw) = (corr(&a, &same_freq), corr(&a, &same_order));
+    let (cf, cw) = frequency_and_order_correlation(&g60, &g75, 60.0, 75.0);
     eprintln!("growth 60 vs 75 km/h: same passing frequency corr {cf:.3}, same order {cw:.3}");
     assert!(
         cf > 0.7,
@@ -259,52 +293,69 @@ fn rail_flexibility_grows_orders_7_to_8() {
 
 /// Why Model-II's orders 16–25 grow on the class-5 track (seed-figures.md, Figure 14) but
 /// not on the smooth one: on a smooth tangent track without traction the steady creepages
-/// vanish, the slip zones are slivers at the trailing edges and the polygon's wear is of
-/// second order in the creepage it drives; a steady creepage (traction here, the
-/// irregularity's kinematics on the class-5 track) opens the slip zone and the wear then
-/// follows the dynamic normal force. The rigid wheelset on the modal rail has its coupled
-/// wheel–track resonance at 80–90 Hz (the force per unit roughness of
-/// `polywear-dynamics/tests/track_receptance.rs` peaks at 90 Hz): above it the force lags
-/// the roughness and its orders grow. Model-II, smooth track, one iteration from the flat,
-/// 20 kN m traction on every wheelset (about 0.26 of μN per wheel; mean longitudinal
-/// creepage −7.9e-4): measured (wheel 1l) fastest order of 12–30 at 60 km/h 21 (89.1 Hz, +0.58 per
-/// iteration) and at 80 km/h 16 (90.5 Hz, +0.59); at 70 km/h the fastest growth of orders
-/// 16–25 is +0.55 per iteration with traction against +0.028 without. Asserted: at both speeds the fastest order's passing frequency
-/// lies in 75–100 Hz (the resonance, ±15 %: the operating point moves with the speed), the
-/// orders differ (a fixed frequency, not a fixed wavelength), and the traction multiplies
-/// the fastest growth of orders 16–25 at 70 km/h by more than 3 (measured 20).
+/// vanish, the slip zones are thin and the polygon's wear is of second order in the
+/// creepage it drives; a steady creepage (traction here, the irregularity's kinematics on
+/// the class-5 track) opens the slip zones and the wear then follows the rigid wheelset's
+/// coupled wheel–track resonance on the modal rail (the force per unit roughness of
+/// `polywear-dynamics/tests/track_receptance.rs` peaks at 90 Hz; above it the force lags the
+/// roughness). Model-II, smooth track, one iteration from the flat, 20 kN m traction on every
+/// wheelset balanced by 50 wagons (about 0.24 of μN per wheel, mean longitudinal creepage
+/// −7.1e-4 to −8.2e-4), growth averaged over the 8 wheels. Asserted, with the thresholds of the
+/// Model-I test above: (a) the growth spectra at 60 and 80 km/h line up in passing
+/// frequency (correlation > 0.7) clearly better than in order (by > 0.15); (b) the
+/// fastest-growing order of 12–40 has its passing frequency in 76–117 Hz at both speeds
+/// (the resonance's 90 Hz −15 % … +30 %: the growth is above it); (c) at 70 km/h the
+/// traction raises the mean growth of orders 16–25 above 0.1 per iteration and above 3×
+/// the value without traction. Measured: (a) 0.974 against 0.050; (b) order 22 (93.4 Hz,
+/// +0.47 per iteration) at 60 km/h, order 17 (96.2 Hz, +0.43) at 80 km/h; (c) +0.32
+/// against −0.008. The same runs with no train accelerate the locomotive by 13 % over the
+/// pass (which warns) and put the fastest orders about 10 % lower in frequency.
 #[test]
 fn steady_creepage_grows_the_rigid_wheelset_track_resonance() {
     let c = 3.927;
     let torque = 20e3;
-    let mut orders = Vec::new();
-    for v in [60.0, 80.0] {
-        let g = growth_ratio_with_torque("paper-flat-model-ii", v, torque);
+    let g60 = mean_growth_ratio_with_torque("paper-flat-model-ii", 60.0, torque);
+    let g80 = mean_growth_ratio_with_torque("paper-flat-model-ii", 80.0, torque);
+    let (cf, cw) = frequency_and_order_correlation(&g60, &g80, 60.0, 80.0);
+    eprintln!("Model-II under traction, 60 vs 80 km/h: same passing frequency corr {cf:.3}, same order {cw:.3}");
+    assert!(
+        cf > 0.7,
+        "growth spectra do not line up in frequency: {cf:.3}"
+    );
+    assert!(
+        cf - cw > 0.15,
+        "fixed frequency {cf:.3} not clearly better than fixed wavelength {cw:.3}"
+    );
+    for (v, g) in [(60.0, &g60), (80.0, &g80)] {
         let (i, gmax) =
-            (11..30)
+            (11..40)
                 .map(|i| (i, g[i]))
                 .fold((0, f64::MIN), |a, b| if b.1 > a.1 { b } else { a });
-        let n = i + 1;
-        let f = n as f64 * v / 3.6 / c;
-        eprintln!("Model-II, {torque} N m, {v} km/h: fastest order of 12-30 {n} ({f:.1} Hz, {gmax:.3} per iteration)");
-        assert!(gmax > 0.0);
-        assert!(
-            (75.0..=100.0).contains(&f),
-            "fastest order {n} at {v} km/h is at {f:.1} Hz, outside the wheel-track resonance's 75-100 Hz"
+        let f = (i + 1) as f64 * v / 3.6 / c;
+        eprintln!(
+            "Model-II under traction, {v} km/h: fastest order of 12-40 {} ({f:.1} Hz, {gmax:.3} per iteration)",
+            i + 1
         );
-        orders.push(n);
+        assert!(gmax > 0.0, "no order of 12-40 grows at {v} km/h");
+        assert!(
+            (76.0..=117.0).contains(&f),
+            "fastest order at {f:.1} Hz at {v} km/h, outside 76-117 Hz"
+        );
     }
-    assert_ne!(orders[0], orders[1], "the same order at 60 and 80 km/h");
-    let max = |g: &[f64]| g[15..25].iter().cloned().fold(f64::MIN, f64::max);
-    let with = max(&growth_ratio_with_torque(
+    let band = |g: &[f64]| g[15..25].iter().sum::<f64>() / 10.0;
+    let with = band(&mean_growth_ratio_with_torque(
         "paper-flat-model-ii",
         70.0,
         torque,
     ));
-    let without = max(&growth_ratio("paper-flat-model-ii", 70.0));
-    eprintln!("Model-II, 70 km/h: fastest growth of orders 16-25 {with:.3} with traction, {without:.3} without");
+    let without = band(&mean_growth_ratio_with_torque(
+        "paper-flat-model-ii",
+        70.0,
+        0.0,
+    ));
+    eprintln!("Model-II, 70 km/h: mean growth of orders 16-25 {with:.3} with traction, {without:.3} without");
     assert!(
-        with > 3.0 * without.max(0.0) && with > 0.0,
+        with > 0.1 && with > 3.0 * without,
         "traction {with:.3} vs none {without:.3}"
     );
 }
