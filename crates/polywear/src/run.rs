@@ -259,8 +259,14 @@ pub fn build_system_at(
                 .map_err(|e| RunError::Input(format!("track: {e}")))?,
         )
     };
-    let irr = polywear_track::irregularity::Irregularity::generate(&sc.track, length)
-        .map_err(|e| RunError::Input(format!("track: {e}")))?;
+    let irr = polywear_track::irregularity::Irregularity::generate(&sc.track, length).map_err(
+        |e| match e {
+            polywear_track::TrackError::File { .. } => {
+                RunError::Input(format!("track.irregularity_file: {e}"))
+            }
+            e => RunError::Input(format!("track: {e}")),
+        },
+    )?;
     let geometry = contact_geometry(loaded)?;
     let dflex = match flex {
         Flexibility::I => polywear_dynamics::coupled::Flexibility::I,
