@@ -585,6 +585,9 @@ struct CreepLink {
     lever_m: f64,
     /// ω r_c: the wheel's slip velocity along y per unit yaw rate, m/s.
     omega_rc_m_s: f64,
+    /// Rate of the wheel's slip velocity along x from the rolling radius's change as the
+    /// out-of-roundness rolls through the contact, `−ω V dΔr/ds`, m/s².
+    radius_slip_rate_m_s2: f64,
     /// The explicit creep force on the wheel along x and along t, N.
     force_xt_n: [f64; 2],
     /// The friction limit μ N of the contact, N.
@@ -1224,6 +1227,16 @@ impl CoupledSystem {
                 let use_kp = gap.is_some();
                 // slip velocity of the wheel's material point relative to the rail (track frame)
                 let r_c = cp.rolling_radius_m + dr;
+                // the polygon's slope under the contact (central difference over ±1 mm of arc)
+                let dr_ds = if self.settling || surfaces.is_empty() {
+                    0.0
+                } else {
+                    let sf = &surfaces[wi.min(surfaces.len() - 1)];
+                    let h = RADIUS_SLOPE_STEP_M;
+                    (sf.radius_deviation_m((s_m + h).rem_euclid(c_len))
+                        - sf.radius_deviation_m((s_m - h).rem_euclid(c_len)))
+                        / (2.0 * h)
+                };
 
                 // rail material point at the contact: torsion axis + roll rate × (0, y_c, h)
                 let rail_vy = rp[i].vy_m_s - h_rail * rp[i].roll_rate_rad_s;
@@ -1403,6 +1416,7 @@ impl CoupledSystem {
                     sin_g: sg * sgam,
                     lever_m: sg * cp.rail_lateral_offset_m * sgam - h_rail * cgam,
                     omega_rc_m_s: omega * r_c,
+                    radius_slip_rate_m_s2: -omega * v_nom * dr_ds,
                     force_xt_n: [fx, fy],
                     friction_limit_n: mu * normal,
                 };
@@ -1540,9 +1554,14 @@ impl CoupledSystem {
         // Δ*_rail − Θ Δ*_wheel (θ_p on row p), for the increments r of the rail's velocity
         // relative to the share θ of the wheel's: the creep force responds to the relative
         // velocity, and a wheel and a light rail head that move together (the modal rail
-        // head follows the wheel up to kilohertz) do not change it. Left out: the change of
-        // the rolling radius over the step (−ω Δr_c in x, from the shift and the polygon) and
-        // the x–t coupling of the flexible modes' receptance
+        // head follows the wheel up to kilohertz) do not change it. The wheel's increment
+        // along x includes the out-of-roundness's −ω Δr_c (the rolling radius under the
+        // contact changes by V Δt dΔr/ds over the step: the polygon drives the longitudinal
+        // slip kinematically, and leaving that out while taking the wheel's dynamic
+        // increment put the longitudinal creepage 15–26 % off at 1e-4 s on the modal rail).
+        // Left out: the radius's change with the lateral shift (slow, and a jump where the
+        // contact moves to the flange root) and the x–t coupling of the flexible modes'
+        // receptance
         for dir in 0..2 {
             ws.mat.clear();
             ws.rhs.clear();
@@ -1552,7 +1571,12 @@ impl CoupledSystem {
                 let (a, pr) = (ws.acc[wi], self.creep_prev_acc[wi]);
                 let (aw, pw) = (self.creep_wheel_acc[wi], self.creep_prev_wheel_acc[wi]);
                 let (d_star_rail, d_star_wheel) = if dir == 0 {
-                    (c_a * a[0] - c_p * pr[0], c_a * aw[0] - c_p * pw[0])
+                    // the rolling radius's change over the step as the out-of-roundness
+                    // rolls through the contact adds −ω Δr_c to the wheel's slip velocity
+                    (
+                        c_a * a[0] - c_p * pr[0],
+                        c_a * aw[0] - c_p * pw[0] + (c_a - c_p) * lp.radius_slip_rate_m_s2,
+                    )
                 } else {
                     // the yaw angle's slip term −ω r_c ψ changes by −ω r_c ψ̇ Δt over
                     // the step (Δt = c_a − c_p in Zhai's update)
@@ -2062,6 +2086,9 @@ struct NyquistMonitor {
 
 /// Steps per window of the Nyquist check (25.6 ms at Δt = 1e-4 s).
 const NYQUIST_WINDOW: u32 = 256;
+
+/// Half-width of the central difference of the polygon's slope under the contact, m of arc.
+const RADIUS_SLOPE_STEP_M: f64 = 1e-3;
 
 /// Relative drift of the locomotive's speed over a pass above which the pass warns (the
 /// wear is mapped at the nominal speed's passing frequencies).
