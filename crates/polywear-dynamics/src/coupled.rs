@@ -1474,10 +1474,15 @@ impl CoupledSystem {
     /// force must respond to the relative increment (θ → 1: with the rail's increment alone,
     /// sessions 4–6, a wheel and rail head moving together had their creep force shifted by
     /// `c Δu_rail`, an O(Δt) error the explicit creepage carried into the wear); a heavy rail
-    /// body (the lumped track, k ≈ 0.5) does not, and there the wheel's creep damping is
-    /// better left to the explicit second-order update than made backward Euler (θ → 0; with
-    /// θ = 1 Model-I's one-iteration growth rates were 33 % off at 1e-4 s, with θ = k/(1 + k)
-    /// 1.5 %). The contacts are solved together because their cycles lock in phase through
+    /// body does not, and there the wheel's creep damping is better left to the explicit
+    /// second-order update than made backward Euler (θ → 0). At 1e-4 s: the modal rail
+    /// k ≈ 25 along t (θ 0.96) and 1.9 along x (the rod family's heavier point mass, θ 0.65);
+    /// the lumped track 6.7 along t (its rail body's roll inertia under the lever, θ 0.87)
+    /// and 0 along x (no longitudinal rail motion: no correction along x). With θ = 1 in
+    /// both directions (along x on the lumped track the wheel's own creep damping then
+    /// becomes backward Euler) Model-I's one-iteration growth rates were 33 % off at 1e-4 s,
+    /// with θ = k/(1 + k) 1.5 %. The wheel's increment along x includes the
+    /// out-of-roundness's kinematic `−ω Δr_c` ([`CreepLink`]'s `radius_slip_rate_m_s2`). The contacts are solved together because their cycles lock in phase through
     /// the cross receptances (neglected, each contact's corrected acceleration came out twice
     /// its own prediction at 40 km/h). As Δt → 0 the correction vanishes (consistent for any
     /// c and θ); a steady creep force is not changed. `c` is Kalker's linear coefficient
@@ -1587,11 +1592,11 @@ impl CoupledSystem {
                     )
                 };
                 // the share θ of the wheel's increment: k/(1 + k), k = c_a c W_rail the
-                // contact's own stiffness ratio. A light rail head (k ≫ 1, the modal rail)
-                // follows the wheel within the step, and the creep force must see the
-                // relative increment (θ → 1); a heavy rail body (the lumped track, k ≈ 0.5)
-                // does not, and the wheel's creep damping is better left to the explicit
-                // second-order update (θ → 0) than made first-order backward Euler
+                // contact's own stiffness ratio. A light rail head (k ≫ 1: the modal rail
+                // along t) follows the wheel within the step, and the creep force must see
+                // the relative increment (θ → 1); a heavy rail body (k → 0: the lumped track
+                // along x) does not, and the wheel's creep damping is better left to the
+                // explicit second-order update (θ → 0) than made first-order backward Euler
                 let c_own = if dir == 0 { lp.c_x } else { lp.c_t };
                 let k = c_a * c_own * ws.w_total[p * n + p][dir];
                 let theta = k / (1.0 + k);

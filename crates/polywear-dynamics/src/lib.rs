@@ -85,9 +85,17 @@
 //! cross terms neglected the four wheels' cycles locked in phase below 60 km/h; the wheel's
 //! terms couple a wheelset's two contacts. The share is `θ = k/(1 + k)`, `k = c_a c W_ii`
 //! the contact's stiffness ratio: the modal rail head (k ≈ 25 at 1e-4 s) follows the wheel
-//! within a step and the force must respond to the relative increment; the lumped track's
-//! heavy rail body (k ≈ 0.5) does not, and the wheel's creep damping is then better left to
-//! the explicit update. It vanishes as Δt → 0 and leaves a steady creep force unchanged; a
+//! within a step and the force must respond to the relative increment; a heavy rail body
+//! does not, and the wheel's creep damping is then better left to the explicit update
+//! (along x the modal rail's rod family has k ≈ 1.9, θ 0.65; the lumped track has k ≈ 6.7
+//! along t from its rail body's roll inertia and none along x, where it has no rail
+//! motion). Along x the wheel's increment includes the out-of-roundness's kinematic
+//! `−ω Δr_c`, the rolling radius's change `V Δt dΔr/ds` under the contact over the step
+//! (session 8: without it the longitudinal creepage under a 20th-order polygon was 17.9 %
+//! off at 1e-4 s on the modal rail, now 1.3 %, test
+//! `polygon_longitudinal_creepage_converges_with_the_time_step`; the smooth-track
+//! one-iteration wear of Model-III 13.7 / 10.9 / 6.9 % off in orders 5–10 / 12–40 / 16–25,
+//! now 1.3 / 1.7 / 1.2 %). It vanishes as Δt → 0 and leaves a steady creep force unchanged; a
 //! correction never takes the creep force past μN. Until session 7 only the rail's
 //! increment was used (θ = 0): a wheel and rail head moving together then had their creep
 //! force shifted by `c Δu_rail`, and the explicit creepage — what the wear sees — carried

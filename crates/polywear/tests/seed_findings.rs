@@ -99,10 +99,11 @@ fn change_band_rms(preset: &str, bands: &[(usize, usize)]) -> Vec<f64> {
 /// Seed §3.2 / Figure 13: the flat-locked wear of orders 16–25 is stronger with the flexible
 /// wheelset (Model-I) than with the rigid one (Model-II), and that of orders 5–10 (P2, the
 /// sleeper support) stronger with the flexible rails. Measured (6-revolution pass, smooth
-/// track, Δt 1e-4 s, the wear's slip-zone sub-grid, session 7's creep correction): orders
-/// 16–25 Model-I 1.42× Model-II (0.62 against 0.43 µm; 1.50× before the correction, 1.6×
-/// before the sub-grid, 1.3× with the former 100 Hz rail-velocity filter at 5e-5 s); orders
-/// 5–10 Model-II 1.20× Model-I (1.07× before). We assert
+/// track, Δt 1e-4 s, the wear's slip-zone sub-grid, session 8's creep correction): orders
+/// 16–25 Model-I 1.45× Model-II (0.62 against 0.43 µm; 1.42× before session 8's kinematic
+/// radius term along x, 1.50× before session 7's correction, 1.6× before the sub-grid, 1.3×
+/// with the former 100 Hz rail-velocity filter at 5e-5 s); orders 5–10 Model-II 1.10×
+/// Model-I (1.20× in session 7, 1.07× before). We assert
 /// the 16–25 ordering with a margin of 1.1 (half the measured excess: a model without the
 /// wheelset's flexibility in the contact, or with its modes far from 81/132 Hz, gives ≤ 1);
 /// the 5–10 ordering is printed, not asserted: its measured margin (3–7 %) is within what the
@@ -228,10 +229,11 @@ fn fastest_growing_high_order_follows_a_fixed_frequency() {
 /// The same finding as a growth rate: at 70 km/h the fastest growth of orders 16–25 with the
 /// flexible wheelset (Model-I) is far above the rigid wheelset's (Model-II), whose orders
 /// 18–25 do not grow at all on a smooth track. Measured: Model-I 7.6e-2 per iteration,
-/// Model-II 2.8e-2 (7.7e-2 and 2.3e-2 before session 7's implicit creep correction with the
-/// wheel's velocity increment; 3.3e-2 and 1.3e-2 before the wear's slip-zone sub-grid);
-/// asserted with a factor 1.5 (measured 2.7). Model-II's orders 18–25 decay: their largest
-/// rate is −7.1e-3 (−1.1e-2 before; asserted < 0).
+/// Model-II 2.3e-2 (session 7's correction without the kinematic radius term along x: 2.8e-2;
+/// 7.7e-2 and 2.3e-2 before session 7's implicit creep correction with the wheel's velocity
+/// increment; 3.3e-2 and 1.3e-2 before the wear's slip-zone sub-grid); asserted with a factor
+/// 1.5 (measured 3.3). Model-II's orders 18–25 decay: their largest rate is −1.1e-2
+/// (−7.1e-3 in session 7; asserted < 0).
 #[test]
 fn flexible_wheelset_growth_rate_of_orders_16_to_25() {
     let g1 = growth_ratio("paper-flat-model-i", 70.0);
@@ -250,8 +252,9 @@ fn flexible_wheelset_growth_rate_of_orders_16_to_25() {
 /// (Model-I and -III) and not with the rail's alone (Model-II). With both flexibilities
 /// (Model-III) the effect is weaker than on the lumped track (the modal rail's compliance in
 /// series with the wheelset's modes), but it remains: at 70 km/h on the smooth track
-/// Model-III's fastest rate over orders 18–21 is +2.4e-2 per iteration, Model-II's −7.1e-3
-/// (all four decay), Model-I's +7.6e-2 (before session 7's implicit creep correction with the
+/// Model-III's fastest rate over orders 18–21 is +2.0e-2 per iteration, Model-II's −1.1e-2
+/// (all four decay), Model-I's +7.6e-2 (session 7, without the kinematic radius term along
+/// x: +2.4e-2, −7.1e-3, +7.6e-2; before session 7's implicit creep correction with the
 /// wheel's increment: +2.0e-2, −1.1e-2, +7.7e-2). Asserted: Model-III's is positive and
 /// above Model-II's by at least 1e-2 (measured 3.1e-2). On the class-5 track of the Figure 13 runs
 /// the irregularity-driven growth is larger than this difference (seed-figures.md).
@@ -272,11 +275,12 @@ fn wheelset_flexibility_grows_orders_18_to_21_with_flexible_rails() {
 /// Seed §3.3: the 7th–8th orders (30–40 Hz at 70 km/h: the P2 resonance, 34 Hz here, and the
 /// sleeper passing) grow with the rail's flexibility (Model-II, -III) and not with the
 /// wheelset's alone (Model-I). One iteration at 70 km/h on the smooth track, fastest growth
-/// rate of orders 7–8: Model-I +8.8e-3 per iteration, Model-II +4.6e-2, Model-III +2.0e-2
-/// (before session 7's implicit creep correction with the wheel's increment: +8.2e-3,
-/// +3.8e-2, +1.3e-2; with the whole wheel increment, θ = 1, Model-I's were 2.1e-2, the
-/// lumped track's first-order error). Asserted: Model-II above twice Model-I (measured 5.2×),
-/// Model-III above Model-I (measured 2.2×).
+/// rate of orders 7–8: Model-I +8.8e-3 per iteration, Model-II +3.8e-2, Model-III +1.2e-2
+/// (session 7, without the kinematic radius term along x: +8.8e-3, +4.6e-2, +2.0e-2; before
+/// session 7's implicit creep correction with the wheel's increment: +8.2e-3, +3.8e-2,
+/// +1.3e-2; with the whole wheel increment, θ = 1, Model-I's were 2.1e-2, the lumped track's
+/// first-order error). Asserted: Model-II above twice Model-I (measured 4.2×), Model-III
+/// above Model-I (measured 1.3×).
 #[test]
 fn rail_flexibility_grows_orders_7_to_8() {
     let max = |g: &[f64]| g[6..8].iter().cloned().fold(f64::MIN, f64::max);
@@ -306,9 +310,9 @@ fn rail_flexibility_grows_orders_7_to_8() {
 /// fastest-growing order of 12–40 has its passing frequency in 76–117 Hz at both speeds
 /// (the resonance's 90 Hz −15 % … +30 %: the growth is above it); (c) at 70 km/h the
 /// traction raises the mean growth of orders 16–25 above 0.1 per iteration and above 3×
-/// the value without traction. Measured: (a) 0.974 against 0.050; (b) order 22 (93.4 Hz,
-/// +0.47 per iteration) at 60 km/h, order 17 (96.2 Hz, +0.43) at 80 km/h; (c) +0.32
-/// against −0.008. The same runs with no train accelerate the locomotive by 13 % over the
+/// the value without traction. Measured: (a) 0.973 against 0.008; (b) order 22 (93.4 Hz,
+/// +0.48 per iteration) at 60 km/h, order 17 (96.2 Hz, +0.44) at 80 km/h; (c) +0.33
+/// against −0.011. The same runs with no train accelerate the locomotive by 13 % over the
 /// pass (which warns) and put the fastest orders about 10 % lower in frequency.
 #[test]
 fn steady_creepage_grows_the_rigid_wheelset_track_resonance() {
