@@ -588,6 +588,9 @@ struct CreepLink {
     /// Rate of the wheel's slip velocity along x from the rolling radius's change as the
     /// out-of-roundness rolls through the contact, `−ω V dΔr/ds`, m/s².
     radius_slip_rate_m_s2: f64,
+    /// Change over one step of the wheel material point's vertical velocity from the
+    /// contact's shift ahead of the axle, `−V Δ(dΔr/ds)`, m/s.
+    polygon_vertical_slip_increment_m_s: f64,
     /// The explicit creep force on the wheel along x and along t, N.
     force_xt_n: [f64; 2],
     /// The friction limit μ N of the contact, N.
@@ -1227,15 +1230,19 @@ impl CoupledSystem {
                 let use_kp = gap.is_some();
                 // slip velocity of the wheel's material point relative to the rail (track frame)
                 let r_c = cp.rolling_radius_m + dr;
-                // the polygon's slope under the contact (central difference over ±1 mm of arc)
-                let dr_ds = if self.settling || surfaces.is_empty() {
-                    0.0
+                // the polygon's slope under the contact (central difference over ±1 mm of arc),
+                // now and one step on
+                let (dr_ds, dr_ds_next) = if self.settling || surfaces.is_empty() {
+                    (0.0, 0.0)
                 } else {
                     let sf = &surfaces[wi.min(surfaces.len() - 1)];
                     let h = RADIUS_SLOPE_STEP_M;
-                    (sf.radius_deviation_m((s_m + h).rem_euclid(c_len))
-                        - sf.radius_deviation_m((s_m - h).rem_euclid(c_len)))
-                        / (2.0 * h)
+                    let slope = |s: f64| {
+                        (sf.radius_deviation_m((s + h).rem_euclid(c_len))
+                            - sf.radius_deviation_m((s - h).rem_euclid(c_len)))
+                            / (2.0 * h)
+                    };
+                    (slope(s_m), slope(s_m + v_nom * self.options.time_step_s))
                 };
 
                 // rail material point at the contact: torsion axis + roll rate × (0, y_c, h)
@@ -1263,7 +1270,10 @@ impl CoupledSystem {
                 };
                 let vs_x = v_nom + vel[0] - omega * r_c - rail_vx;
                 let vs_y = vel[1] - omega * yaw * r_c - rail_vy;
-                let vs_z = vel[2] - (rail_vz + irr_rate_z[i]);
+                // the contact of an out-of-round wheel lies ahead of the axle by r₀ dΔr/ds
+                // (where its surface is parallel to the rail), so its material point moves
+                // vertically at ż − V dΔr/ds: a wheel that follows its polygon does not slip
+                let vs_z = vel[2] - v_nom * dr_ds - (rail_vz + irr_rate_z[i]);
                 let xi = vs_x / v_nom;
                 let eta = (vs_y * cgam + vs_z * sg * sgam) / v_nom;
                 // spin: (ω_wheel − ω_rail)·n, n = (0, −σ sin γ, cos γ); the rail's roll rate
@@ -1417,6 +1427,7 @@ impl CoupledSystem {
                     lever_m: sg * cp.rail_lateral_offset_m * sgam - h_rail * cgam,
                     omega_rc_m_s: omega * r_c,
                     radius_slip_rate_m_s2: -omega * v_nom * dr_ds,
+                    polygon_vertical_slip_increment_m_s: -v_nom * (dr_ds_next - dr_ds),
                     force_xt_n: [fx, fy],
                     friction_limit_n: mu * normal,
                 };
@@ -1588,7 +1599,8 @@ impl CoupledSystem {
                     (
                         c_a * lp.t_of(a) - c_p * lp.t_of(pr),
                         c_a * lp.t_of_wheel(aw) - c_p * lp.t_of_wheel(pw)
-                            + (c_a - c_p) * lp.cos_g * self.creep_yaw_slip_rate[wi],
+                            + (c_a - c_p) * lp.cos_g * self.creep_yaw_slip_rate[wi]
+                            + lp.sin_g * lp.polygon_vertical_slip_increment_m_s,
                     )
                 };
                 // the share θ of the wheel's increment: k/(1 + k), k = c_a c W_rail the
@@ -2007,11 +2019,23 @@ impl CoupledSystem {
         xv: &[f64],
         vv: &[f64],
     ) -> Result<Vec<[f64; 3]>, DynamicsError> {
+        self.creepages_at_state_on(xv, vv, 0.0, &[])
+    }
+
+    /// [`CoupledSystem::creepages_at_state`] at time `t_s` of the pass with the wheels'
+    /// out-of-roundness `surfaces` (as [`CoupledSystem::run_pass`] takes them).
+    pub fn creepages_at_state_on(
+        &mut self,
+        xv: &[f64],
+        vv: &[f64],
+        t_s: f64,
+        surfaces: &[&dyn WheelSurface],
+    ) -> Result<Vec<[f64; 3]>, DynamicsError> {
         let nt = self.track.n_dof();
         let zt = vec![0.0; nt];
         self.settling = false;
         self.compute_wear = false;
-        self.contact_forces(0.0, xv, vv, &zt, &zt, &[])
+        self.contact_forces(t_s, xv, vv, &zt, &zt, surfaces)
             .map_err(|e| DynamicsError::Model(e.to_string()))?;
         Ok(self.contacts.iter().map(|c| c.creepage).collect())
     }
@@ -2505,6 +2529,60 @@ mod tests {
         assert!(gaps.limit_cycle().is_none(), "{:?}", gaps.worst);
         assert_eq!(gaps.worst, (0.0, 0.0));
         assert!(tiny.limit_cycle().is_none());
+    }
+
+    /// A wheel whose centre follows its out-of-roundness (ż = V dΔr/ds, the contact lying
+    /// r₀ dΔr/ds ahead of the axle where the surface is parallel to the rail) does not slip:
+    /// its material point at the contact has no vertical velocity, so the lateral creepage
+    /// (which takes σ sin γ of the vertical slip) is zero; a wheel held still over the same
+    /// slope approaches the rail at −V dΔr/ds and slips by −σ sin γ dΔr/ds. A 20th-order
+    /// polygon of 30 µm at its steepest (dΔr/ds = 9.6e-4) on the conical test geometry
+    /// (γ = 0.075 rad): expected η = 0 and ∓7.2e-5 to the central difference's 1e-6 of the
+    /// slope (1 mm step on a 196 mm wavelength), asserted to 1 %.
+    #[test]
+    fn a_wheel_following_its_polygon_does_not_slip() {
+        struct Poly;
+        impl WheelSurface for Poly {
+            fn radius_deviation_m(&self, s_m: f64) -> f64 {
+                30e-6 * (2.0 * std::f64::consts::PI * 20.0 * s_m / 3.927).sin()
+            }
+        }
+        let v = rigid_vehicle();
+        let ws = v.wheelsets[0].clone();
+        let opts = PassOptions::default();
+        let vv = opts.speed_kmh / 3.6;
+        let mut sys = CoupledSystem::new(
+            Flexibility::II,
+            v,
+            Box::new(RigidTrack),
+            conical(),
+            Box::new(SmoothTrack),
+            opts,
+        )
+        .unwrap();
+        let n = sys.vehicle.n_dof;
+        let (x, mut vel) = (vec![0.0; n], vec![0.0; n]);
+        let d = ws.rigid_dof;
+        // at t = 0 the arc under the contact is 0, where the polygon is steepest
+        let slope = 30e-6 * 2.0 * std::f64::consts::PI * 20.0 / 3.927;
+        let surfaces: [&dyn WheelSurface; 1] = [&Poly];
+        let still = sys.creepages_at_state_on(&x, &vel, 0.0, &surfaces).unwrap();
+        vel[d + 2] = vv * slope;
+        let following = sys.creepages_at_state_on(&x, &vel, 0.0, &surfaces).unwrap();
+        let gam = ConicalGeometry::default().conicity + ConicalGeometry::default().cant_rad;
+        for (i, sg) in [(0usize, 1.0), (1, -1.0)] {
+            let expected = -sg * gam.sin() * slope;
+            assert!(
+                following[i][1].abs() < 0.01 * expected.abs(),
+                "side {i}: following wheel slips laterally, eta {:e}",
+                following[i][1]
+            );
+            assert!(
+                (still[i][1] - expected).abs() < 0.01 * expected.abs(),
+                "side {i}: eta {:e} vs {expected:e}",
+                still[i][1]
+            );
+        }
     }
 
     #[test]
