@@ -225,9 +225,11 @@ fn the_contacts_of_a_rail_solved_together_are_stable_at_low_speed() {
 /// the rail's velocity relative to the wheel's: with the rail's alone (before session 7) a
 /// wheel and rail head moving together had their creep force shifted by `c Δu_rail`, an
 /// O(Δt) error that the recorded (explicit) creepage, which the wear sees, carried.
-/// Measured, amplitude on wheel 1l (1r) at 1e-4 / 5e-5 / 2.5e-5 / 1.25e-5 / 6.25e-6 s:
-/// 7.62 / 7.65 / 7.69 / 7.73 / 7.79e-6 (6.55 / 6.58 / 6.60 / 6.64 / 6.68e-6), 0.9 % apart at
-/// the default step against 2.5e-5 s. The share θ = k/(1 + k) of the wheel's increment falls
+/// Measured, amplitude on wheel 1l (1r) at 1e-4 / 5e-5 / 2.5e-5 s: 7.94 / 7.97 / 8.01e-6
+/// (6.34 / 6.37 / 6.39e-6), 0.9 % (0.8 %) apart at the default step against 2.5e-5 s (session
+/// 8, with the polygon's vertical slip term in the creepage; session 7, without it, at
+/// 1e-4 / 5e-5 / 2.5e-5 / 1.25e-5 / 6.25e-6 s: 7.62 / 7.65 / 7.69 / 7.73 / 7.79e-6, 1r
+/// 6.55 / 6.58 / 6.60 / 6.64 / 6.68e-6). The share θ = k/(1 + k) of the wheel's increment falls
 /// with the step (k ∝ Δt; 0.96 at 1e-4 s, 0.6 at 6.25e-6 s), so the finest steps creep up
 /// toward the θ = 1 scheme's 8.0e-6 (6.85e-6), which is flat from 1e-4 to 2.5e-5 s: at the
 /// default step this measure is about 5 % low. The former correction (the rail's increment

@@ -195,8 +195,9 @@ fn seed_fig10_lateral_creepage_fluctuation() {
     // wheelset (Model-I and -III) than with the rigid one (Model-II): the wheelset's modes
     // carry lateral tread motion (the flexible tread velocity Σψ_k q̇_k of seed Eq. 6 enters
     // the creepage), driven by the polygon's vertical input. Measured standard deviations
-    // I 3.07e-5, II 1.44e-5, III 1.64e-5 with the wheel's velocity increment in the implicit
-    // creep correction (session 7: the rail's increment alone shifted the explicit creepage
+    // I 3.04e-5, II 1.48e-5, III 1.64e-5 (session 8, with the polygon's vertical slip term
+    // and the kinematic radius term; 3.07e-5, 1.44e-5, 1.64e-5 in session 7) with the wheel's
+    // velocity increment in the implicit creep correction (session 7: the rail's increment alone shifted the explicit creepage
     // of a wheel and rail head moving together); before, I 4.77e-5, II 2.16e-5, III 3.40e-5 (Δt 1e-4 s, the rail's velocity unfiltered in the
     // creepage, the contacts of a rail solved together in the implicit creep damping, FASTSIM's
     // forces from the strip integrals; with the element sums 4.71e-5, 2.13e-5, 3.36e-5; with

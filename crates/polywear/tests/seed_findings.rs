@@ -279,7 +279,7 @@ fn wheelset_flexibility_grows_orders_18_to_21_with_flexible_rails() {
 /// (session 7, without the kinematic radius term along x: +8.8e-3, +4.6e-2, +2.0e-2; before
 /// session 7's implicit creep correction with the wheel's increment: +8.2e-3, +3.8e-2,
 /// +1.3e-2; with the whole wheel increment, θ = 1, Model-I's were 2.1e-2, the lumped track's
-/// first-order error). Asserted: Model-II above twice Model-I (measured 4.2×), Model-III
+/// first-order error). Asserted: Model-II above twice Model-I (measured 4.3×), Model-III
 /// above Model-I (measured 1.3×).
 #[test]
 fn rail_flexibility_grows_orders_7_to_8() {
