@@ -104,7 +104,8 @@
 //! `polygon_creepage_converges_with_the_time_step`); Model-I's one-iteration growth rates on
 //! the smooth track 15 % off a 6.25e-6 s reference (now 1.5 %, test
 //! `lumped_track_wear_iteration_converges_at_the_default_step`); the flat case on the
-//! class-5 track (Model-III) 102 % off in orders 16–25 (now 44 %: what is left is carried by
+//! class-5 track (Model-III) 102 % off in orders 16–25 (44 % in session 7, 46.5 % with
+//! session 8's kinematic radius term: what is left is carried by
 //! flange-root approaches, physics.md "Time step and convergence"). It replaces the former
 //! 100 Hz low-pass of the rail's velocity in the creepage
 //! (`PassOptions::rail_lateral_velocity_filter_hz`, still available, which switches the

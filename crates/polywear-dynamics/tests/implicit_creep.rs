@@ -104,13 +104,9 @@ fn model_ii_system(traction_nm: f64, opts: PassOptions) -> CoupledSystem {
 }
 
 /// A Model-II pass at 70 km/h and step `dt` with every wheel carrying [`Polygon`] of order 20
-/// (98.9 Hz), 30 µm: the amplitude of the lateral creepage at the passing frequency on wheels
-/// 1l and 1r over the pass's second half (least-squares fit of a sinusoid).
-fn polygon_creepage_amplitudes(dt: f64) -> [f64; 2] {
-    polygon_channel_amplitudes(dt, ["creepage_y_1l", "creepage_y_1r"])
-}
-
-/// [`polygon_creepage_amplitudes`] of any two channels.
+/// (98.9 Hz), 30 µm: the amplitude of two channels (e.g. the lateral creepage of wheels 1l
+/// and 1r) at the passing frequency over the pass's second half (least-squares fit of a
+/// sinusoid).
 fn polygon_channel_amplitudes(dt: f64, channels: [&str; 2]) -> [f64; 2] {
     let speed_kmh = 70.0;
     let opts = PassOptions {
@@ -238,13 +234,19 @@ fn the_contacts_of_a_rail_solved_together_are_stable_at_low_speed() {
 /// Asserted within 10 % at 1e-4 s and 5 % at 5e-5 s (the former correction fails both).
 #[test]
 fn polygon_creepage_converges_with_the_time_step() {
-    let r = polygon_creepage_amplitudes(2.5e-5);
+    assert_polygon_channels_converge(["creepage_y_1l", "creepage_y_1r"], "lateral creepage");
+}
+
+/// The polygon's passing-frequency amplitude of `channels` (wheels 1l, 1r) at 1e-4 s within
+/// 10 % and at 5e-5 s within 5 % of its value at 2.5e-5 s.
+fn assert_polygon_channels_converge(channels: [&str; 2], what: &str) {
+    let r = polygon_channel_amplitudes(2.5e-5, channels);
     for (dt, tol) in [(1e-4, 0.10), (5e-5, 0.05)] {
-        let a = polygon_creepage_amplitudes(dt);
+        let a = polygon_channel_amplitudes(dt, channels);
         for k in 0..2 {
             let e = (a[k] / r[k] - 1.0).abs();
             println!(
-                "wheel 1{}: lateral creepage at 98.9 Hz {:.3e} at {dt:e} s, {:.3e} at 2.5e-5 s ({:.1} %)",
+                "wheel 1{}: {what} at 98.9 Hz {:.3e} at {dt:e} s, {:.3e} at 2.5e-5 s ({:.1} %)",
                 ["l", "r"][k],
                 a[k],
                 r[k],
@@ -252,7 +254,7 @@ fn polygon_creepage_converges_with_the_time_step() {
             );
             assert!(
                 r[k] > 1e-7,
-                "the polygon should move the creepage: {:e}",
+                "the polygon should move the {what}: {:e}",
                 r[k]
             );
             assert!(e < tol, "wheel {k}: {:e} vs {:e}", a[k], r[k]);
@@ -267,29 +269,9 @@ fn polygon_creepage_converges_with_the_time_step() {
 /// increment includes that term since session 8; without it (the wheel's dynamic increment
 /// alone) the recorded creepage on wheel 1l was 8.91e-6 at 1e-4 s against 7.56e-6 at
 /// 2.5e-5 s, 17.9 % off. Measured, amplitude on wheel 1l (1r) at 1e-4 / 5e-5 / 2.5e-5 s:
-/// 7.27 / 7.33 / 7.36e-6 (7.09 / 7.16 / 7.19e-6), 1.3 % (1.4 %) apart at the default step. Asserted as the lateral one: 10 % at
-/// 1e-4 s, 5 % at 5e-5 s.
+/// 7.27 / 7.33 / 7.36e-6 (7.09 / 7.16 / 7.19e-6), 1.3 % (1.4 %) apart at the default step.
+/// Asserted as the lateral one: 10 % at 1e-4 s, 5 % at 5e-5 s.
 #[test]
 fn polygon_longitudinal_creepage_converges_with_the_time_step() {
-    let ch = ["creepage_x_1l", "creepage_x_1r"];
-    let r = polygon_channel_amplitudes(2.5e-5, ch);
-    for (dt, tol) in [(1e-4, 0.10), (5e-5, 0.05)] {
-        let a = polygon_channel_amplitudes(dt, ch);
-        for k in 0..2 {
-            let e = (a[k] / r[k] - 1.0).abs();
-            println!(
-                "wheel 1{}: longitudinal creepage at 98.9 Hz {:.3e} at {dt:e} s, {:.3e} at 2.5e-5 s ({:.1} %)",
-                ["l", "r"][k],
-                a[k],
-                r[k],
-                100.0 * e
-            );
-            assert!(
-                r[k] > 1e-7,
-                "the polygon should move the creepage: {:e}",
-                r[k]
-            );
-            assert!(e < tol, "wheel {k}: {:e} vs {:e}", a[k], r[k]);
-        }
-    }
+    assert_polygon_channels_converge(["creepage_x_1l", "creepage_x_1r"], "longitudinal creepage");
 }

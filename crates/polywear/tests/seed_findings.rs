@@ -205,17 +205,27 @@ fn fastest_growing_high_order_follows_a_fixed_frequency() {
     let g60 = growth_ratio("paper-flat-model-i", 60.0);
     let g75 = growth_ratio("paper-flat-model-i", 75.0);
     for (v, g) in [(60.0, &g60), (75.0, &g75)] {
-        let (i, gmax) =
-            (11..40)
-                .map(|i| (i, g[i]))
-                .fold((0, f64::MIN), |a, b| if b.1 > a.1 { b } else { a });
-        let n = i + 1;
+        let (n, gmax) = fastest_order_12_to_40(g);
         let f = n as f64 * v / 3.6 / c;
         eprintln!("{v} km/h: fastest order {n} (growth {gmax:.2e} per iteration), {f:.1} Hz");
         assert!(gmax > 0.0, "no order of 12-40 grows at {v} km/h");
     }
-    let (cf, cw) = frequency_and_order_correlation(&g60, &g75, 60.0, 75.0);
-    eprintln!("growth 60 vs 75 km/h: same passing frequency corr {cf:.3}, same order {cw:.3}");
+    assert_fixed_frequency(&g60, &g75, 60.0, 75.0, "Model-I");
+}
+
+/// The order of 12–40 (1-based) with the largest growth rate in `g`, and that rate.
+fn fastest_order_12_to_40(g: &[f64]) -> (usize, f64) {
+    let (i, gmax) = (11..40)
+        .map(|i| (i, g[i]))
+        .fold((0, f64::MIN), |a, b| if b.1 > a.1 { b } else { a });
+    (i + 1, gmax)
+}
+
+/// The growth spectra at `v_lo` and `v_hi` line up at the same passing frequency
+/// (correlation > 0.7) clearly better than at the same order (by > 0.15).
+fn assert_fixed_frequency(g_lo: &[f64], g_hi: &[f64], v_lo: f64, v_hi: f64, what: &str) {
+    let (cf, cw) = frequency_and_order_correlation(g_lo, g_hi, v_lo, v_hi);
+    eprintln!("{what}, growth {v_lo} vs {v_hi} km/h: same passing frequency corr {cf:.3}, same order {cw:.3}");
     assert!(
         cf > 0.7,
         "growth spectra do not line up in frequency: {cf:.3}"
@@ -320,25 +330,12 @@ fn steady_creepage_grows_the_rigid_wheelset_track_resonance() {
     let torque = 20e3;
     let g60 = mean_growth_ratio_with_torque("paper-flat-model-ii", 60.0, torque);
     let g80 = mean_growth_ratio_with_torque("paper-flat-model-ii", 80.0, torque);
-    let (cf, cw) = frequency_and_order_correlation(&g60, &g80, 60.0, 80.0);
-    eprintln!("Model-II under traction, 60 vs 80 km/h: same passing frequency corr {cf:.3}, same order {cw:.3}");
-    assert!(
-        cf > 0.7,
-        "growth spectra do not line up in frequency: {cf:.3}"
-    );
-    assert!(
-        cf - cw > 0.15,
-        "fixed frequency {cf:.3} not clearly better than fixed wavelength {cw:.3}"
-    );
+    assert_fixed_frequency(&g60, &g80, 60.0, 80.0, "Model-II under traction");
     for (v, g) in [(60.0, &g60), (80.0, &g80)] {
-        let (i, gmax) =
-            (11..40)
-                .map(|i| (i, g[i]))
-                .fold((0, f64::MIN), |a, b| if b.1 > a.1 { b } else { a });
-        let f = (i + 1) as f64 * v / 3.6 / c;
+        let (n, gmax) = fastest_order_12_to_40(g);
+        let f = n as f64 * v / 3.6 / c;
         eprintln!(
-            "Model-II under traction, {v} km/h: fastest order of 12-40 {} ({f:.1} Hz, {gmax:.3} per iteration)",
-            i + 1
+            "Model-II under traction, {v} km/h: fastest order of 12-40 {n} ({f:.1} Hz, {gmax:.3} per iteration)"
         );
         assert!(gmax > 0.0, "no order of 12-40 grows at {v} km/h");
         assert!(
