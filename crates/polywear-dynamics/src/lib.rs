@@ -40,6 +40,9 @@
 //! | Model-II | 0.95 | 0.43 |
 //! | Model-III | 0.93 | 0.42 |
 //!
+//! Session 8 (the creepage's kinematic terms, quiet machine, one run each): Hertz + FASTSIM
+//! Model-I 1.42, Model-II 0.91, Model-III 0.90; MKP-Yaw + FaStrip Model-III 0.40.
+//!
 //! History (Model-III, default contact): 0.62 in session 2 (Δt = 5e-5 s, rail modes to
 //! 3 kHz, 100 Hz rail-velocity filter), 1.4 in session 4 (Δt = 1e-4 s with the implicit
 //! rail-head creep, 2 kHz, span count even and 7-smooth), 0.84–0.93 with the wear's
