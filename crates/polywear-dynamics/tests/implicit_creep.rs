@@ -226,9 +226,9 @@ fn the_contacts_of_a_rail_solved_together_are_stable_at_low_speed() {
 /// 8, with the polygon's vertical slip term in the creepage; session 7, without it, at
 /// 1e-4 / 5e-5 / 2.5e-5 / 1.25e-5 / 6.25e-6 s: 7.62 / 7.65 / 7.69 / 7.73 / 7.79e-6, 1r
 /// 6.55 / 6.58 / 6.60 / 6.64 / 6.68e-6). The share θ = k/(1 + k) of the wheel's increment falls
-/// with the step (k ∝ Δt; 0.96 at 1e-4 s, 0.6 at 6.25e-6 s), so the finest steps creep up
-/// toward the θ = 1 scheme's 8.0e-6 (6.85e-6), which is flat from 1e-4 to 2.5e-5 s: at the
-/// default step this measure is about 5 % low. The former correction (the rail's increment
+/// with the step (k ∝ Δt; 0.96 at 1e-4 s, 0.6 at 6.25e-6 s), so in session 7 the finest steps
+/// crept up toward the θ = 1 scheme's 8.0e-6 (6.85e-6), flat from 1e-4 to 2.5e-5 s: at the
+/// default step this measure was about 5 % low (not re-measured with the vertical slip term). The former correction (the rail's increment
 /// alone, θ = 0) gave 8.38 / 5.10 / 5.91 / 6.86 / 7.42e-6 (1r: 9.89 / 5.81 / 5.55 / 6.04 /
 /// 6.42e-6): the same limit, approached at first order from 42 % (78 %) off at 1e-4 s.
 /// Asserted within 10 % at 1e-4 s and 5 % at 5e-5 s (the former correction fails both).

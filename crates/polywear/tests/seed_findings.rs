@@ -51,7 +51,7 @@ fn compute_one_iteration(
 ) -> Vec<(WheelPolygon, WheelPolygon)> {
     let t = format!("{torque_nm:?}");
     // a train of 50 wagons (5000 t) balances the torques: the speed then drifts by 0.5 %
-    // over the pass instead of 13 %
+    // over the pass instead of 6–11 % (60–80 km/h, 6 revolutions)
     let wagons = if torque_nm != 0.0 { 50 } else { 0 };
     let o: Vec<String> = vec![
         format!("vehicle.traction_torque_nm=[{t}, {t}, {t}, {t}]"),
@@ -106,7 +106,7 @@ fn change_band_rms(preset: &str, bands: &[(usize, usize)]) -> Vec<f64> {
 /// Model-I (1.20× in session 7, 1.07× before). We assert
 /// the 16–25 ordering with a margin of 1.1 (half the measured excess: a model without the
 /// wheelset's flexibility in the contact, or with its modes far from 81/132 Hz, gives ≤ 1);
-/// the 5–10 ordering is printed, not asserted: its measured margin (3–7 %) is within what the
+/// the 5–10 ordering is printed, not asserted: its measured margin (7–20 % over the sessions, 10 % now) is within what the
 /// lumped track's calibration can move.
 #[test]
 fn flexible_wheelset_grows_orders_16_to_25_more() {
@@ -239,7 +239,9 @@ fn assert_fixed_frequency(g_lo: &[f64], g_hi: &[f64], v_lo: f64, v_hi: f64, what
 /// The same finding as a growth rate: at 70 km/h the fastest growth of orders 16–25 with the
 /// flexible wheelset (Model-I) is far above the rigid wheelset's (Model-II), whose orders
 /// 18–25 do not grow at all on a smooth track. Measured: Model-I 7.6e-2 per iteration,
-/// Model-II 2.3e-2 (session 7's correction without the kinematic radius term along x: 2.8e-2;
+/// Model-II 2.3e-2 (to the digits shown the same as before session 7: that session's change to
+/// Model-II and -III here was mostly the longitudinal inconsistency session 8 removed;
+/// session 7's correction without the kinematic radius term along x: 2.8e-2;
 /// 7.7e-2 and 2.3e-2 before session 7's implicit creep correction with the wheel's velocity
 /// increment; 3.3e-2 and 1.3e-2 before the wear's slip-zone sub-grid); asserted with a factor
 /// 1.5 (measured 3.3). Model-II's orders 18–25 decay: their largest rate is −1.1e-2
@@ -322,7 +324,7 @@ fn rail_flexibility_grows_orders_7_to_8() {
 /// traction raises the mean growth of orders 16–25 above 0.1 per iteration and above 3×
 /// the value without traction. Measured: (a) 0.973 against 0.008; (b) order 22 (93.4 Hz,
 /// +0.48 per iteration) at 60 km/h, order 17 (96.2 Hz, +0.44) at 80 km/h; (c) +0.33
-/// against −0.011. The same runs with no train accelerate the locomotive by 13 % over the
+/// against −0.011. The same runs with no train accelerate the locomotive by 6–11 % over the
 /// pass (which warns) and put the fastest orders about 10 % lower in frequency.
 #[test]
 fn steady_creepage_grows_the_rigid_wheelset_track_resonance() {
