@@ -457,3 +457,43 @@ fn lathe_residual_starts_a_run_and_two_cuts_leave_less() {
         band[1]
     );
 }
+
+/// A run's warnings reach the user on stderr, not only `manifest.json`: traction with no
+/// train to hold the speed (20 kN m on each wheelset accelerates the bare locomotive by
+/// 1.6 % over this short pass, above the warning's 1 %; 13 % over the default 10 revolutions)
+/// warns of the speed drift, naming the key that fixes it; the same run pulling 50 wagons
+/// does not.
+#[test]
+fn run_prints_its_warnings_and_names_the_fix_for_unbalanced_traction() {
+    let d = tempfile::tempdir().unwrap();
+    for (wagons, warns) in [(0, true), (50, false)] {
+        let out = d.path().join(format!("w{wagons}"));
+        let mut args = vec![
+            "run".to_string(),
+            "paper-flat-model-i".into(),
+            "--progress".into(),
+            "never".into(),
+            "--out".into(),
+            out.to_str().unwrap().into(),
+            "--set".into(),
+            "evolution.iterations=1".into(),
+            "--set".into(),
+            "vehicle.traction_torque_nm=[20000.0, 20000.0, 20000.0, 20000.0]".into(),
+            "--set".into(),
+            format!("vehicle.wagons.count={wagons}"),
+        ];
+        args.extend(SHORT.iter().map(|s| s.to_string()));
+        let assert = pw().args(&args).assert().success();
+        let stderr = String::from_utf8_lossy(&assert.get_output().stderr).to_string();
+        let manifest = read(&out.join("manifest.json"));
+        assert_eq!(
+            stderr.contains("speed drifted"),
+            warns,
+            "{wagons} wagons, stderr: {stderr}"
+        );
+        assert_eq!(manifest.contains("speed drifted"), warns, "{manifest}");
+        if warns {
+            assert!(stderr.contains("vehicle.wagons.count"), "{stderr}");
+        }
+    }
+}
