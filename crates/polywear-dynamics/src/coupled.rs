@@ -65,6 +65,18 @@ pub enum Flexibility {
 pub trait WheelSurface {
     /// Radius deviation at `s_m`, m.
     fn radius_deviation_m(&self, s_m: f64) -> f64;
+
+    /// Radius deviation (m) and its slope dΔr/ds at `s_m`. The default differences
+    /// [`WheelSurface::radius_deviation_m`] over ±1 mm of arc (so it is called up to 1 mm
+    /// outside [0, C): a surface must be periodic there); a surface with an exact slope (a
+    /// spline, a harmonic sum) should return it.
+    fn radius_deviation_and_slope(&self, s_m: f64) -> (f64, f64) {
+        let h = RADIUS_SLOPE_STEP_M;
+        (
+            self.radius_deviation_m(s_m),
+            (self.radius_deviation_m(s_m + h) - self.radius_deviation_m(s_m - h)) / (2.0 * h),
+        )
+    }
 }
 
 /// A round wheel.
@@ -93,6 +105,16 @@ impl WheelSurface for HarmonicWheel {
             .iter()
             .map(|&(n, a, p)| a * (n as f64 * th + p).cos())
             .sum()
+    }
+
+    fn radius_deviation_and_slope(&self, s_m: f64) -> (f64, f64) {
+        let k = 2.0 * std::f64::consts::PI / self.circumference_m;
+        let slope = self
+            .harmonics
+            .iter()
+            .map(|&(n, a, p)| -a * n as f64 * k * (n as f64 * k * s_m + p).sin())
+            .sum();
+        (self.radius_deviation_m(s_m), slope)
     }
 }
 
@@ -1189,10 +1211,16 @@ impl CoupledSystem {
                 let offset = [0.0, cp.wheel_lateral_offset_m, 0.0];
                 let (u, vel) = self.vehicle.point_kinematics(xv, vv, w, point, offset);
                 let (_, flex_v) = self.vehicle.flexible_point_motion(xv, vv, w, point);
-                let dr = if self.settling || surfaces.is_empty() {
-                    0.0
+                // the out-of-roundness under the contact and its slope, now and one step on
+                // (the slope for the contact's shift ahead of the axle and its change over the
+                // step, below)
+                let (dr, dr_ds, dr_ds_next) = if self.settling || surfaces.is_empty() {
+                    (0.0, 0.0, 0.0)
                 } else {
-                    surfaces[wi.min(surfaces.len() - 1)].radius_deviation_m(s_m)
+                    let sf = &surfaces[wi.min(surfaces.len() - 1)];
+                    let (dr, slope) = sf.radius_deviation_and_slope(s_m);
+                    let s_next = (s_m + v_nom * self.options.time_step_s).rem_euclid(c_len);
+                    (dr, slope, sf.radius_deviation_and_slope(s_next).1)
                 };
                 let z_rail = rp[i].z_m + irr[i].0;
                 // seed Eq. 4: vertical compression, then normal compression
@@ -1230,20 +1258,6 @@ impl CoupledSystem {
                 let use_kp = gap.is_some();
                 // slip velocity of the wheel's material point relative to the rail (track frame)
                 let r_c = cp.rolling_radius_m + dr;
-                // the polygon's slope under the contact (central difference over ±1 mm of arc),
-                // now and one step on
-                let (dr_ds, dr_ds_next) = if self.settling || surfaces.is_empty() {
-                    (0.0, 0.0)
-                } else {
-                    let sf = &surfaces[wi.min(surfaces.len() - 1)];
-                    let h = RADIUS_SLOPE_STEP_M;
-                    let slope = |s: f64| {
-                        (sf.radius_deviation_m((s + h).rem_euclid(c_len))
-                            - sf.radius_deviation_m((s - h).rem_euclid(c_len)))
-                            / (2.0 * h)
-                    };
-                    (slope(s_m), slope(s_m + v_nom * self.options.time_step_s))
-                };
 
                 // rail material point at the contact: torsion axis + roll rate × (0, y_c, h)
                 let rail_vy = rp[i].vy_m_s - h_rail * rp[i].roll_rate_rad_s;
@@ -1987,15 +2001,21 @@ impl CoupledSystem {
                 "{what}; a smaller simulation.time_step_s removes it"
             ));
         }
-        // the carbody's longitudinal velocity (DOF 0, relative to the nominal speed): under
-        // traction or braking torques with no train to balance them the locomotive
+        // the carbody's longitudinal velocity (its x DOF, relative to the nominal speed):
+        // under traction or braking torques with no train to balance them the locomotive
         // accelerates, and the pass is no longer at operation.speed_kmh
-        let drift = integ.v()[0] / ps.sys.speed_m_s;
+        let carbody_vx = ps
+            .sys
+            .vehicle
+            .bodies
+            .iter()
+            .find(|b| b.name == "carbody")
+            .map_or(0.0, |b| integ.v()[b.first_dof]);
+        let drift = carbody_vx / ps.sys.speed_m_s;
         if drift.abs() > SPEED_DRIFT_WARNING {
             warnings.push(format!(
-                "the locomotive's speed drifted by {:+.1} % over the pass (carbody {:+.3} m/s): the traction/braking torques (vehicle.traction_torque_nm) are not balanced by a train; add wagons (vehicle.wagons.count) so that the pass runs at operation.speed_kmh",
-                100.0 * drift,
-                integ.v()[0]
+                "the locomotive's speed drifted by {:+.1} % over the pass (carbody {carbody_vx:+.3} m/s): the traction/braking torques (vehicle.traction_torque_nm) are not balanced by a train; add wagons (vehicle.wagons.count) so that the pass runs at operation.speed_kmh",
+                100.0 * drift
             ));
         }
         let mean: Vec<[f64; 2]> = (0..n_wheels / 2)
@@ -2116,7 +2136,8 @@ struct NyquistMonitor {
 /// Steps per window of the Nyquist check (25.6 ms at Δt = 1e-4 s).
 const NYQUIST_WINDOW: u32 = 256;
 
-/// Half-width of the central difference of the polygon's slope under the contact, m of arc.
+/// Half-width of [`WheelSurface::radius_deviation_and_slope`]'s default central difference,
+/// m of arc.
 const RADIUS_SLOPE_STEP_M: f64 = 1e-3;
 
 /// Relative drift of the locomotive's speed over a pass above which the pass warns (the
@@ -2398,6 +2419,20 @@ mod tests {
         }
     }
 
+    /// Model-II's rigid vehicle on the rigid track with the conical contact, smooth track,
+    /// default options (the creepage checks at a given state).
+    fn rigid_track_system() -> CoupledSystem {
+        CoupledSystem::new(
+            Flexibility::II,
+            rigid_vehicle(),
+            Box::new(RigidTrack),
+            conical(),
+            Box::new(SmoothTrack),
+            PassOptions::default(),
+        )
+        .unwrap()
+    }
+
     fn conical() -> Box<ConicalContact> {
         Box::new(ConicalContact::new(ConicalGeometry::default()).unwrap())
     }
@@ -2547,19 +2582,9 @@ mod tests {
                 30e-6 * (2.0 * std::f64::consts::PI * 20.0 * s_m / 3.927).sin()
             }
         }
-        let v = rigid_vehicle();
-        let ws = v.wheelsets[0].clone();
-        let opts = PassOptions::default();
-        let vv = opts.speed_kmh / 3.6;
-        let mut sys = CoupledSystem::new(
-            Flexibility::II,
-            v,
-            Box::new(RigidTrack),
-            conical(),
-            Box::new(SmoothTrack),
-            opts,
-        )
-        .unwrap();
+        let mut sys = rigid_track_system();
+        let ws = sys.vehicle.wheelsets[0].clone();
+        let vv = sys.options.speed_kmh / 3.6;
         let n = sys.vehicle.n_dof;
         let (x, mut vel) = (vec![0.0; n], vec![0.0; n]);
         let d = ws.rigid_dof;
@@ -2596,18 +2621,9 @@ mod tests {
         // (β the spin perturbation). The velocity-built creepages keep second-order terms
         // (λ y ψ, the rolling-radius change in the yaw coupling): the tolerance is 1 % of each
         // term's magnitude, far below what any sign error (100 % or 200 %) would produce.
-        let v = rigid_vehicle();
-        let ws = v.wheelsets[0].clone();
-        let opts = PassOptions::default();
-        let mut sys = CoupledSystem::new(
-            Flexibility::II,
-            v,
-            Box::new(RigidTrack),
-            conical(),
-            Box::new(SmoothTrack),
-            opts.clone(),
-        )
-        .unwrap();
+        let mut sys = rigid_track_system();
+        let ws = sys.vehicle.wheelsets[0].clone();
+        let opts = sys.options.clone();
         let n = sys.vehicle.n_dof;
         let (mut x, mut vel) = (vec![0.0; n], vec![0.0; n]);
         let d = ws.rigid_dof;

@@ -87,6 +87,13 @@ impl WheelSurface for Surface<'_> {
         self.polygon
             .radius_deviation_m(wrap(s_m + self.offset_m, c))
     }
+
+    /// The spline's own slope (one interval lookup for both).
+    fn radius_deviation_and_slope(&self, s_m: f64) -> (f64, f64) {
+        let c = self.polygon.circumference_m();
+        self.polygon
+            .deviation_and_slope(wrap(s_m + self.offset_m, c))
+    }
 }
 
 fn wrap(s: f64, c: f64) -> f64 {
