@@ -152,10 +152,13 @@ impl Fastrip {
             };
             let ly = ceta + cphi * d_j / aa;
             let nrm = (xx * xx + ly * ly).max(1e-20).sqrt();
+            let r_adh = a_j - d_j;
             let st = StripTheory {
                 amp,
                 a_j,
                 d_j,
+                r2: r_adh * r_adh,
+                inv_r: if r_adh > 0.0 { 1.0 / r_adh } else { 0.0 },
                 kappa: xx / nrm,
                 lambda: ly / nrm,
                 lambdap: ly / nrm - cphi,
@@ -164,13 +167,21 @@ impl Fastrip {
                                        // bound check (CONTACT): a strip whose strip-theory adhesion traction exceeds
                                        // μ p0 anywhere keeps its FASTSIM solution.
             let limit2 = (mu * pmax).powi(2);
-            let violates = (e0..e1).any(|e| {
-                let xl = f.x_m[e] - m_j;
-                xl > xb && {
-                    let (px, py) = st.point(xl);
-                    px * px + py * py > limit2
-                }
-            });
+            // In the adhesion zone 0 ≤ S2 ≤ S1 ≤ a_j, so |κ(S1 − S2)| ≤ |κ| a_j and
+            // λS1 − λ'S2 (linear in S2) lies between λS1 and (λ − λ')S1 = φ* S1: the traction
+            // never exceeds amp a_j √(κ² + max(λ², φ*²)). Below μ p0 the strip cannot violate
+            // and the element check is skipped (same outcome, no square roots).
+            let cap = amp * a_j;
+            let never = cap * cap * (st.kappa.powi(2) + st.lambda.powi(2).max(cphi * cphi))
+                <= limit2 * (1.0 - 1e-12);
+            let violates = !never
+                && (e0..e1).any(|e| {
+                    let xl = f.x_m[e] - m_j;
+                    xl > xb && {
+                        let (px, py) = st.point(xl);
+                        px * px + py * py > limit2
+                    }
+                });
             if violates {
                 continue;
             }
@@ -223,8 +234,9 @@ impl Fastrip {
                         ty += gmag * dyn_;
                     }
                     b_lo = hi;
-                    f.px_pa[e] = tx / len;
-                    f.py_pa[e] = ty / len;
+                    let inv_len = 1.0 / len;
+                    f.px_pa[e] = tx * inv_len;
+                    f.py_pa[e] = ty * inv_len;
                 } else if in_adh {
                     let (tx, ty) = st.point(xl);
                     f.px_pa[e] = tx;
@@ -283,6 +295,10 @@ struct StripTheory {
     amp: f64,
     a_j: f64,
     d_j: f64,
+    /// `(a_j − d_j)²` and `1/(a_j − d_j)` (0 without an adhesion zone): the adhesion
+    /// zone's semi-ellipse S2
+    r2: f64,
+    inv_r: f64,
     kappa: f64,
     lambda: f64,
     lambdap: f64,
@@ -303,11 +319,10 @@ impl StripTheory {
 
     /// Primitive of S2 at local `x` (zero below the adhesion zone).
     fn prim2(&self, x: f64) -> f64 {
-        let r = self.a_j - self.d_j;
-        if r <= 0.0 {
+        if self.inv_r <= 0.0 {
             0.0
         } else {
-            r * r * semi_ellipse_primitive((x - self.d_j) / r)
+            self.r2 * semi_ellipse_primitive((x - self.d_j) * self.inv_r)
         }
     }
 

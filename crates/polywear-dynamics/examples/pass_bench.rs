@@ -17,10 +17,16 @@ impl PassObserver for Null {
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
+    // `PASS_BENCH_ONLY=<substring>` runs only the cases whose label contains it (for profiling).
+    let only = std::env::var("PASS_BENCH_ONLY").unwrap_or_default();
+    let wanted = |label: &str| label.contains(only.as_str());
     for (name, p) in [
         ("vertical smooth", VerticalBenchmarkParams::default()),
         ("vertical flat", VerticalBenchmarkParams::flat_preset()),
     ] {
+        if !wanted(name) {
+            continue;
+        }
         let r = run_vertical_benchmark(&p, &mut ())?;
         let s = &r.summary;
         println!(
@@ -53,6 +59,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     };
     let surfaces: [&dyn WheelSurface; 1] = [&wheel];
     for flex in [Flexibility::I, Flexibility::II, Flexibility::III] {
+        if !wanted(&format!("Model-{flex:?}:")) {
+            continue;
+        }
         let v = match flex {
             Flexibility::II => VehicleModel::rigid(&loco, &wsp)?,
             _ => VehicleModel::flexible(&loco, &wsp, &modes)?,
@@ -103,6 +112,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         (NormalModel::KikPiotrowski, TangentialModel::Fastsim),
         (NormalModel::KikPiotrowski, TangentialModel::Fastrip),
     ] {
+        if !wanted(&format!("Model-III profile {nm:?}+{tm:?}")) {
+            continue;
+        }
         let v = VehicleModel::flexible(&loco, &wsp, &modes)?;
         let opts = PassOptions {
             revolutions: 2,
