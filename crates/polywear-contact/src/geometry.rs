@@ -941,79 +941,19 @@ impl ContactGeometryTable {
     /// surrounding nodes have one, otherwise taken from the nearest node. No allocation.
     #[inline]
     pub fn lookup(&self, lateral_shift_m: f64, roll_rad: f64, side: Side) -> ContactPointGeometry {
-        let th = side.sign() * roll_rad;
-        let u = side.sign() * lateral_shift_m + self.pair.r0 * th.sin();
-        let (i, fu) = cell(u, self.u0, self.du, self.nu);
-        let (j, ft) = if self.nth == 1 {
-            (0, 0.0)
-        } else {
-            cell(th, self.th0, self.dth, self.nth)
-        };
-        let j1 = if self.nth == 1 { 0 } else { j + 1 };
-        let n00 = &self.nodes[j * self.nu + i];
-        let n10 = &self.nodes[j * self.nu + i + 1];
-        let n01 = &self.nodes[j1 * self.nu + i];
-        let n11 = &self.nodes[j1 * self.nu + i + 1];
-        let w = [
-            (1.0 - fu) * (1.0 - ft),
-            fu * (1.0 - ft),
-            (1.0 - fu) * ft,
-            fu * ft,
-        ];
+        let c = self.cell_of(lateral_shift_m, roll_rad, side);
+        let [n00, n10, n01, n11] = c.nodes.map(|k| &self.nodes[k]);
+        let w = c.weights;
         let lerp = |f: &dyn Fn(&ContactPointGeometry) -> f64| {
             w[0] * f(n00) + w[1] * f(n10) + w[2] * f(n01) + w[3] * f(n11)
         };
-        let mix =
-            |a: &ContactPoint, b: &ContactPoint, c: &ContactPoint, d: &ContactPoint| ContactPoint {
-                contact_angle_rad: w[0] * a.contact_angle_rad
-                    + w[1] * b.contact_angle_rad
-                    + w[2] * c.contact_angle_rad
-                    + w[3] * d.contact_angle_rad,
-                rolling_radius_m: w[0] * a.rolling_radius_m
-                    + w[1] * b.rolling_radius_m
-                    + w[2] * c.rolling_radius_m
-                    + w[3] * d.rolling_radius_m,
-                wheel_lateral_m: w[0] * a.wheel_lateral_m
-                    + w[1] * b.wheel_lateral_m
-                    + w[2] * c.wheel_lateral_m
-                    + w[3] * d.wheel_lateral_m,
-                rail_lateral_m: w[0] * a.rail_lateral_m
-                    + w[1] * b.rail_lateral_m
-                    + w[2] * c.rail_lateral_m
-                    + w[3] * d.rail_lateral_m,
-                track_lateral_m: w[0] * a.track_lateral_m
-                    + w[1] * b.track_lateral_m
-                    + w[2] * c.track_lateral_m
-                    + w[3] * d.track_lateral_m,
-                wheel_transverse_curvature_1pm: w[0] * a.wheel_transverse_curvature_1pm
-                    + w[1] * b.wheel_transverse_curvature_1pm
-                    + w[2] * c.wheel_transverse_curvature_1pm
-                    + w[3] * d.wheel_transverse_curvature_1pm,
-                rail_transverse_curvature_1pm: w[0] * a.rail_transverse_curvature_1pm
-                    + w[1] * b.rail_transverse_curvature_1pm
-                    + w[2] * c.rail_transverse_curvature_1pm
-                    + w[3] * d.rail_transverse_curvature_1pm,
-                gap_offset_m: w[0] * a.gap_offset_m
-                    + w[1] * b.gap_offset_m
-                    + w[2] * c.gap_offset_m
-                    + w[3] * d.gap_offset_m,
-                basin_lo_m: w[0] * a.basin_lo_m
-                    + w[1] * b.basin_lo_m
-                    + w[2] * c.basin_lo_m
-                    + w[3] * d.basin_lo_m,
-                basin_hi_m: w[0] * a.basin_hi_m
-                    + w[1] * b.basin_hi_m
-                    + w[2] * c.basin_hi_m
-                    + w[3] * d.basin_hi_m,
-            };
+        let mix = |a: &ContactPoint, b: &ContactPoint, c: &ContactPoint, d: &ContactPoint| {
+            mix_points(&w, [a, b, c, d])
+        };
         let primary = mix(&n00.primary, &n10.primary, &n01.primary, &n11.primary);
         let second = match (n00.second, n10.second, n01.second, n11.second) {
             (Some(a), Some(b), Some(c), Some(d)) => Some(mix(&a, &b, &c, &d)),
-            _ => {
-                let iu = if fu < 0.5 { i } else { i + 1 };
-                let jt = if ft < 0.5 { j } else { j1 };
-                self.nodes[jt * self.nu + iu].second
-            }
+            _ => self.nodes[c.nearest].second,
         };
         ContactPointGeometry {
             contact_angle_rad: primary.contact_angle_rad,
@@ -1025,6 +965,102 @@ impl ContactGeometryTable {
             rail_transverse_curvature_1pm: primary.rail_transverse_curvature_1pm,
             primary,
             second,
+        }
+    }
+
+    /// [`ContactGeometryTable::lookup`] for a two-point contact: where all four surrounding
+    /// nodes have two contact points, each point is interpolated with its own kind (matched
+    /// by its position on the wheel profile, so that a tread point is never mixed with a
+    /// flange-root point where the lower of the two changes between nodes), each with its
+    /// own drop; the lower one (the larger drop) is then the primary and the other the
+    /// second, `gap_offset_m` their difference. Elsewhere it is [`ContactGeometryTable::lookup`].
+    /// (`lookup` mixes the nodes' primaries: across the cell where the lower point changes
+    /// it blends a tread point with a flange-root point, angle and curvature included.)
+    pub fn lookup_two_point(
+        &self,
+        lateral_shift_m: f64,
+        roll_rad: f64,
+        side: Side,
+    ) -> ContactPointGeometry {
+        let c = self.cell_of(lateral_shift_m, roll_rad, side);
+        let nodes = c.nodes.map(|k| &self.nodes[k]);
+        let (Some(s00), Some(s10), Some(s01), Some(s11)) = (
+            nodes[0].second,
+            nodes[1].second,
+            nodes[2].second,
+            nodes[3].second,
+        ) else {
+            return self.lookup(lateral_shift_m, roll_rad, side);
+        };
+        let seconds = [s00, s10, s01, s11];
+        // kind A: the point nearest to the first node's primary on the wheel profile
+        let y_ref = nodes[0].primary.wheel_lateral_m;
+        let mut a = [nodes[0].primary; 4];
+        let mut b = [s00; 4];
+        let mut drop = [[0.0; 2]; 4];
+        for k in 0..4 {
+            let (p, q) = (nodes[k].primary, seconds[k]);
+            let d = nodes[k].wheel_centre_drop_m;
+            let (dp, dq) = (d, d - q.gap_offset_m);
+            if (q.wheel_lateral_m - y_ref).abs() < (p.wheel_lateral_m - y_ref).abs() {
+                (a[k], b[k], drop[k]) = (q, p, [dq, dp]);
+            } else {
+                (a[k], b[k], drop[k]) = (p, q, [dp, dq]);
+            }
+        }
+        let w = c.weights;
+        let pa = mix_points(&w, [&a[0], &a[1], &a[2], &a[3]]);
+        let pb = mix_points(&w, [&b[0], &b[1], &b[2], &b[3]]);
+        let da: f64 = (0..4).map(|k| w[k] * drop[k][0]).sum();
+        let db: f64 = (0..4).map(|k| w[k] * drop[k][1]).sum();
+        let (mut primary, mut second, d_p, d_s) = if da >= db {
+            (pa, pb, da, db)
+        } else {
+            (pb, pa, db, da)
+        };
+        primary.gap_offset_m = 0.0;
+        second.gap_offset_m = d_p - d_s;
+        ContactPointGeometry {
+            contact_angle_rad: primary.contact_angle_rad,
+            rolling_radius_m: primary.rolling_radius_m,
+            wheel_lateral_m: primary.wheel_lateral_m,
+            rail_lateral_m: primary.rail_lateral_m,
+            wheel_centre_drop_m: d_p,
+            wheel_transverse_curvature_1pm: primary.wheel_transverse_curvature_1pm,
+            rail_transverse_curvature_1pm: primary.rail_transverse_curvature_1pm,
+            primary,
+            second: Some(second),
+        }
+    }
+
+    /// The table cell of a lookup: its four nodes (indices into `nodes`, in the order
+    /// 00, 10, 01, 11), their bilinear weights and the nearest node.
+    fn cell_of(&self, lateral_shift_m: f64, roll_rad: f64, side: Side) -> TableCell {
+        let th = side.sign() * roll_rad;
+        let u = side.sign() * lateral_shift_m + self.pair.r0 * th.sin();
+        let (i, fu) = cell(u, self.u0, self.du, self.nu);
+        let (j, ft) = if self.nth == 1 {
+            (0, 0.0)
+        } else {
+            cell(th, self.th0, self.dth, self.nth)
+        };
+        let j1 = if self.nth == 1 { 0 } else { j + 1 };
+        let iu = if fu < 0.5 { i } else { i + 1 };
+        let jt = if ft < 0.5 { j } else { j1 };
+        TableCell {
+            nodes: [
+                j * self.nu + i,
+                j * self.nu + i + 1,
+                j1 * self.nu + i,
+                j1 * self.nu + i + 1,
+            ],
+            weights: [
+                (1.0 - fu) * (1.0 - ft),
+                fu * (1.0 - ft),
+                (1.0 - fu) * ft,
+                fu * ft,
+            ],
+            nearest: jt * self.nu + iu,
         }
     }
 
@@ -1109,7 +1145,33 @@ impl ContactGeometryTable {
     }
 }
 
+/// The four nodes of a table lookup with their bilinear weights.
+struct TableCell {
+    nodes: [usize; 4],
+    weights: [f64; 4],
+    nearest: usize,
+}
+
+/// The weighted mix of four contact points (bilinear interpolation between table nodes).
 #[inline]
+fn mix_points(w: &[f64; 4], p: [&ContactPoint; 4]) -> ContactPoint {
+    let m = |f: &dyn Fn(&ContactPoint) -> f64| {
+        w[0] * f(p[0]) + w[1] * f(p[1]) + w[2] * f(p[2]) + w[3] * f(p[3])
+    };
+    ContactPoint {
+        contact_angle_rad: m(&|c| c.contact_angle_rad),
+        rolling_radius_m: m(&|c| c.rolling_radius_m),
+        wheel_lateral_m: m(&|c| c.wheel_lateral_m),
+        rail_lateral_m: m(&|c| c.rail_lateral_m),
+        track_lateral_m: m(&|c| c.track_lateral_m),
+        wheel_transverse_curvature_1pm: m(&|c| c.wheel_transverse_curvature_1pm),
+        rail_transverse_curvature_1pm: m(&|c| c.rail_transverse_curvature_1pm),
+        gap_offset_m: m(&|c| c.gap_offset_m),
+        basin_lo_m: m(&|c| c.basin_lo_m),
+        basin_hi_m: m(&|c| c.basin_hi_m),
+    }
+}
+
 fn cell(x: f64, x0: f64, dx: f64, n: usize) -> (usize, f64) {
     let t = ((x - x0) / dx).clamp(0.0, (n - 1) as f64);
     let t = if t.is_nan() { 0.0 } else { t };

@@ -160,6 +160,19 @@ pub trait ContactGeometrySource: Send {
     ) -> Option<&polywear_contact::geometry::GapSamples> {
         None
     }
+    /// The primary contact point and a second one (a flange-root or second tread point,
+    /// where the gap has a second local minimum), the second with its own `drop_m` (the
+    /// primary's less its extra gap), for the same arguments as
+    /// [`ContactGeometrySource::lookup`]. Default: [`ContactGeometrySource::lookup`] and no
+    /// second point (single-point geometry).
+    fn lookup_with_second(
+        &self,
+        lateral_shift_m: f64,
+        roll_rad: f64,
+        side: Side,
+    ) -> (ContactPoint, Option<ContactPoint>) {
+        (self.lookup(lateral_shift_m, roll_rad, side), None)
+    }
 }
 
 /// A conical tread on a rail with a round head: the equivalent-conicity geometry
@@ -285,13 +298,19 @@ impl ProfileContact {
     }
 }
 
-impl ContactGeometrySource for ProfileContact {
-    fn lookup(&self, lateral_shift_m: f64, roll_rad: f64, side: Side) -> ContactPoint {
-        let g = self.table.lookup(lateral_shift_m, roll_rad, side);
+impl ProfileContact {
+    /// The dynamics' view of one of the table's contact points.
+    fn point(
+        &self,
+        p: &polywear_contact::geometry::ContactPoint,
+        drop_m: f64,
+        lateral_shift_m: f64,
+        side: Side,
+    ) -> ContactPoint {
         let sg = side.sign();
-        let d_eta = g.primary.track_lateral_m - self.eta0[side.index()];
-        let a = 0.5 / g.rolling_radius_m;
-        let b = (0.5 * (g.wheel_transverse_curvature_1pm + g.rail_transverse_curvature_1pm))
+        let d_eta = p.track_lateral_m - self.eta0[side.index()];
+        let a = 0.5 / p.rolling_radius_m;
+        let b = (0.5 * (p.wheel_transverse_curvature_1pm + p.rail_transverse_curvature_1pm))
             .max(self.min_lateral_curvature_1pm);
         let kh = if a > 0.0 && b > 0.0 {
             self.hertz.hertz_constant(a, b, self.contact_modulus_pa)
@@ -299,15 +318,37 @@ impl ContactGeometrySource for ProfileContact {
             f64::NAN
         };
         ContactPoint {
-            contact_angle_rad: g.contact_angle_rad,
-            rolling_radius_m: g.rolling_radius_m,
+            contact_angle_rad: p.contact_angle_rad,
+            rolling_radius_m: p.rolling_radius_m,
             wheel_lateral_offset_m: sg * d_eta - lateral_shift_m,
             rail_lateral_offset_m: sg * d_eta,
-            drop_m: g.wheel_centre_drop_m,
+            drop_m,
             curvature_a_1pm: a,
             curvature_b_1pm: b,
             hertz_constant_n_per_m1_5: kh,
         }
+    }
+}
+
+impl ContactGeometrySource for ProfileContact {
+    fn lookup(&self, lateral_shift_m: f64, roll_rad: f64, side: Side) -> ContactPoint {
+        let g = self.table.lookup(lateral_shift_m, roll_rad, side);
+        self.point(&g.primary, g.wheel_centre_drop_m, lateral_shift_m, side)
+    }
+
+    fn lookup_with_second(
+        &self,
+        lateral_shift_m: f64,
+        roll_rad: f64,
+        side: Side,
+    ) -> (ContactPoint, Option<ContactPoint>) {
+        let g = self.table.lookup_two_point(lateral_shift_m, roll_rad, side);
+        let drop = g.wheel_centre_drop_m;
+        (
+            self.point(&g.primary, drop, lateral_shift_m, side),
+            g.second
+                .map(|p| self.point(&p, drop - p.gap_offset_m, lateral_shift_m, side)),
+        )
     }
 
     fn gap_samples(
@@ -403,6 +444,13 @@ pub struct PassOptions {
     /// modes to kilohertz is a few kg, and an explicit step needs Δt < 2m/c (measured at
     /// Δt = 1e-4 s: a limit cycle of the lateral creepage at the Nyquist frequency).
     pub implicit_rail_creep: bool,
+    /// Two-point contact on the Hertz path (default true): where the profiles' gap has a
+    /// second local minimum within reach (a flange root or a second tread point, from the
+    /// geometry table) and its compression is positive, it is a second contact with its
+    /// own Hertz patch, creepages, tangential solution and creep link, the forces summed.
+    /// With false only the lowest point is in contact: the contact then jumps where the
+    /// second minimum becomes the lower one. The KP models take the whole gap instead.
+    pub two_point_contact: bool,
     /// Normal contact model. `Hertz` on the contact point's curvatures (lateral curvature
     /// floored, see [`ProfileContact`]); `KikPiotrowski` / `MkpYaw` on the profile gap
     /// ([`ContactGeometrySource::gap_samples`]; the lateral-curvature floor is then not
@@ -442,6 +490,7 @@ impl Default for PassOptions {
             wear_law: WearLaw::default(),
             rail_lateral_velocity_filter_hz: 0.0,
             implicit_rail_creep: true,
+            two_point_contact: true,
             normal_model: NormalModel::Hertz,
             tangential_model: TangentialModel::Fastsim,
             tread_band_half_width_m: f64::INFINITY,
@@ -590,6 +639,8 @@ pub struct PassSummary {
 struct CreepLink {
     /// False when the wheel is out of contact (or the rail-velocity filter is used).
     active: bool,
+    /// The wheel (`2 × wheelset + side`) the contact belongs to: its rail slot on the track.
+    wheel: usize,
     /// 0 = left, 1 = right.
     side: usize,
     x_m: f64,
@@ -620,6 +671,19 @@ struct CreepLink {
 }
 
 impl CreepLink {
+    /// A contact point out of contact, kept at the wheel's section and primary point (so
+    /// that its rail and wheel accelerations are those of the step it enters contact).
+    fn idle(wheel: usize, side: usize, x_m: f64, primary: ContactPoint) -> Self {
+        CreepLink {
+            active: false,
+            wheel,
+            side,
+            x_m,
+            offset: [0.0, primary.wheel_lateral_offset_m, 0.0],
+            ..CreepLink::default()
+        }
+    }
+
     /// The component along the contact tangent t of a rail point vector `[x, y, z, roll]`.
     fn t_of(&self, v: [f64; 4]) -> f64 {
         self.cos_g * v[1] + self.sin_g * v[2] + self.lever_m * v[3]
@@ -943,19 +1007,19 @@ impl CoupledSystem {
             },
             rail_vy_filtered: vec![0.0; 2 * n_w],
             rail_vx_filtered: vec![0.0; 2 * n_w],
-            hertz_cache: vec![(f64::NAN, f64::NAN, 0.0, 0.0); 2 * n_w],
+            hertz_cache: vec![(f64::NAN, f64::NAN, 0.0, 0.0); 4 * n_w],
             hertz_table: crate::hertz_table::HertzTable::new(),
             rail_point_mass_kg: 30.0,
             update_filters: true,
-            creep_links: vec![CreepLink::default(); 2 * n_w],
-            creep_prev_acc: vec![[0.0; 4]; 2 * n_w],
-            creep_wheel_acc: vec![[0.0; 3]; 2 * n_w],
-            creep_yaw_slip_rate: vec![0.0; 2 * n_w],
-            creep_prev_wheel_acc: vec![[0.0; 3]; 2 * n_w],
+            creep_links: vec![CreepLink::default(); 4 * n_w],
+            creep_prev_acc: vec![[0.0; 4]; 4 * n_w],
+            creep_wheel_acc: vec![[0.0; 3]; 4 * n_w],
+            creep_yaw_slip_rate: vec![0.0; 4 * n_w],
+            creep_prev_wheel_acc: vec![[0.0; 3]; 4 * n_w],
             velocity_coefficients: (options.time_step_s, 0.0),
             correction_loads: Vec::with_capacity(2 * n_w),
             creep_work: CreepWork {
-                df: vec![[0.0; 2]; 2 * n_w],
+                df: vec![[0.0; 2]; 4 * n_w],
                 ..CreepWork::default()
             },
             options,
@@ -1165,6 +1229,8 @@ impl CoupledSystem {
         let h_rail = self.options.rail_contact_height_m;
         let mu = self.options.friction;
         let n_w = self.vehicle.wheelsets.len();
+        // wheels; the creep links of the second contact points follow the primaries'
+        let n_wheels = 2 * n_w;
         for w in 0..n_w {
             let ws = &self.vehicle.wheelsets[w];
             let d = ws.rigid_dof;
@@ -1206,10 +1272,18 @@ impl CoupledSystem {
                 let i = side.index();
                 let sg = side.sign();
                 let wi = 2 * w + i;
-                let cp = self.geometry.lookup(shift, roll_rel, side);
+                // the primary contact point and, on the Hertz path with two-point contact,
+                // a second one (flange root or a second tread point) where the gap has a
+                // second minimum: each is a contact of its own (its normal force from its
+                // own compression, its own patch, creepages and creep link), summed on the
+                // wheel and on the rail. The KP patches cover the whole gap instead.
+                let (primary, second) = match self.options.normal_model {
+                    NormalModel::Hertz if self.options.two_point_contact => {
+                        self.geometry.lookup_with_second(shift, roll_rel, side)
+                    }
+                    _ => (self.geometry.lookup(shift, roll_rel, side), None),
+                };
                 let point = WheelsetPoint::wheel(side);
-                let offset = [0.0, cp.wheel_lateral_offset_m, 0.0];
-                let (u, vel) = self.vehicle.point_kinematics(xv, vv, w, point, offset);
                 let (_, flex_v) = self.vehicle.flexible_point_motion(xv, vv, w, point);
                 // the out-of-roundness under the contact and its slope, now and one step on
                 // (the slope for the contact's shift ahead of the axle and its change over the
@@ -1223,45 +1297,8 @@ impl CoupledSystem {
                     (dr, slope, sf.radius_deviation_and_slope(s_next).1)
                 };
                 let z_rail = rp[i].z_m + irr[i].0;
-                // seed Eq. 4: vertical compression, then normal compression
-                let delta_v = cp.drop_m - (u[2] - z_rail) + dr;
-                let (sgam, cgam) = cp.contact_angle_rad.sin_cos();
-                let delta_n = delta_v * cgam;
-                if !(delta_n <= PENETRATION_LIMIT_M) {
-                    return Err(StepError::Penetration {
-                        location: format!("wheel {}{} at x = {x_w:.3} m", w + 1, side.letter()),
-                        penetration_m: delta_n,
-                        limit_m: PENETRATION_LIMIT_M,
-                    });
-                }
-                // non-Hertzian normal contact on the profile gap when asked for and available
-                let gap = match self.options.normal_model {
-                    NormalModel::Hertz => None,
-                    _ if delta_n > 0.0 => self.geometry.gap_samples(shift, roll_rel, side),
-                    _ => None,
-                };
-                let kp_yaw = match self.options.normal_model {
-                    NormalModel::MkpYaw => sg * yaw,
-                    _ => 0.0,
-                };
-                let normal = if let Some(g) = gap {
-                    self.kp
-                        .solve_penetration(g, kp_yaw, delta_n, self.material.contact_modulus_pa)
-                        .map_err(|e| {
-                            StepError::Model(format!("wheel {}{}: KP: {e}", w + 1, side.letter()))
-                        })?
-                } else if delta_n > 0.0 {
-                    cp.hertz_constant_n_per_m1_5 * delta_n * delta_n.sqrt()
-                } else {
-                    0.0
-                };
-                let use_kp = gap.is_some();
-                // slip velocity of the wheel's material point relative to the rail (track frame)
-                let r_c = cp.rolling_radius_m + dr;
-
                 // rail material point at the contact: torsion axis + roll rate × (0, y_c, h)
                 let rail_vy = rp[i].vy_m_s - h_rail * rp[i].roll_rate_rad_s;
-                let rail_vz = rp[i].vz_m_s + cp.rail_lateral_offset_m * rp[i].roll_rate_rad_s;
                 // low-pass filter of the rail's lateral contact velocity in the creepage (see
                 // PassOptions::rail_lateral_velocity_filter_hz); updated once per step
                 let rail_vy = if self.rail_filter_alpha < 1.0 && self.update_filters {
@@ -1282,192 +1319,264 @@ impl CoupledSystem {
                 } else {
                     rp[i].vx_m_s
                 };
-                let vs_x = v_nom + vel[0] - omega * r_c - rail_vx;
-                let vs_y = vel[1] - omega * yaw * r_c - rail_vy;
-                // the contact of an out-of-round wheel lies ahead of the axle by r₀ dΔr/ds
-                // (where its surface is parallel to the rail), so its material point moves
-                // vertically at ż − V dΔr/ds: a wheel that follows its polygon does not slip
-                let vs_z = vel[2] - v_nom * dr_ds - (rail_vz + irr_rate_z[i]);
-                let xi = vs_x / v_nom;
-                let eta = (vs_y * cgam + vs_z * sg * sgam) / v_nom;
-                // spin: (ω_wheel − ω_rail)·n, n = (0, −σ sin γ, cos γ); the rail's roll rate
-                // is about x and has no normal component
-                let om_y = omega + beta_dot + flex_v[4];
-                let om_z = vv[d + 5] + flex_v[5];
-                let phi = (-sg * sgam * om_y + cgam * om_z) / v_nom;
-                let mut fx = 0.0;
-                let mut fy = 0.0;
-                let mut mz = 0.0;
-                // linear creep coefficients G a b C11, G a b C22 and the linear force's
-                // magnitude, summed over the patches (for the implicit rail-head creep)
-                let mut lin = [0.0; 3];
-                let mut wear_depth = 0.0;
-                let mut wear_number = 0.0;
-                let input = TangentialInput {
-                    creepage: [xi, eta, phi],
-                    friction: mu,
-                    shear_modulus_pa: self.material.shear_modulus_pa,
-                    poisson_ratio: self.material.poisson_ratio,
+                let mut record = WheelContact {
+                    s_m,
+                    rail_z_m: rp[i].z_m,
+                    shift_m: shift,
+                    contact_angle_rad: primary.contact_angle_rad,
+                    contact_y_m: primary.wheel_lateral_offset_m,
+                    ..WheelContact::default()
                 };
-                if normal > 0.0 && use_kp {
-                    // every KP patch: tangential solve, forces summed; wear depth per pass
-                    // the largest of the patches' (Eq. 11 is a max over strips), wear
-                    // numbers summed
-                    for patch in self.kp.patches() {
-                        if patch.normal_force_n <= 0.0 {
+                for k in 0..2 {
+                    // the contact's creep link and Hertz cache: the primary's at the wheel's
+                    // index, the second's after all primaries
+                    let li = k * n_wheels + wi;
+                    let cp = match (k, second) {
+                        (0, _) => primary,
+                        (_, Some(c)) => c,
+                        _ => {
+                            self.creep_links[li] = CreepLink::idle(wi, i, x_w, primary);
                             continue;
                         }
-                        let (res, fields) = match self.options.tangential_model {
-                            TangentialModel::Fastsim => {
-                                (self.fastsim.solve(patch, &input), self.fastsim.fields())
-                            }
-                            TangentialModel::Fastrip => {
-                                (self.fastrip.solve(patch, &input), self.fastrip.fields())
-                            }
-                        };
-                        let res = res.map_err(|e| {
-                            StepError::Model(format!("wheel {}{}: {e}", w + 1, side.letter()))
-                        })?;
-                        fx += res.fx_n;
-                        fy += res.fy_n;
-                        mz += res.mz_nm;
-                        let l = linear_creep(
-                            self.material.shear_modulus_pa,
-                            patch.equivalent_a_m,
-                            patch.equivalent_b_m,
-                            &res.kalker,
-                            [xi, eta, phi],
-                        );
-                        (0..3).for_each(|j| lin[j] += l[j]);
-                        if self.compute_wear {
-                            let (d, wn) = band_wear(
-                                fields,
-                                [xi, eta, phi],
-                                &self.options,
-                                &mut self.strip_depth_m,
-                                cp.wheel_lateral_offset_m,
-                                sg,
-                                cgam,
-                            );
-                            wear_depth = f64::max(wear_depth, d);
-                            wear_number += wn;
-                        }
+                    };
+                    let offset = [0.0, cp.wheel_lateral_offset_m, 0.0];
+                    let (u, vel) = self.vehicle.point_kinematics(xv, vv, w, point, offset);
+                    // seed Eq. 4: vertical compression, then normal compression
+                    let delta_v = cp.drop_m - (u[2] - z_rail) + dr;
+                    let (sgam, cgam) = cp.contact_angle_rad.sin_cos();
+                    let delta_n = delta_v * cgam;
+                    if k == 1 && !(delta_n > 0.0) {
+                        // the second point is not in contact
+                        self.creep_links[li] = CreepLink::idle(wi, i, x_w, primary);
+                        continue;
                     }
-                } else if normal > 0.0 {
-                    // Hertz semi-axes: a, b ∝ N^{1/3} at fixed curvatures, so the elliptic
-                    // solve is redone only when the curvatures of this wheel change
-                    let cache = &mut self.hertz_cache[wi];
-                    if cache.0 != cp.curvature_a_1pm || cache.1 != cp.curvature_b_1pm {
-                        if !(cp.curvature_a_1pm > 0.0 && cp.curvature_b_1pm > 0.0) {
-                            return Err(StepError::Model(format!(
+                    if !(delta_n <= PENETRATION_LIMIT_M) {
+                        return Err(StepError::Penetration {
+                            location: format!("wheel {}{} at x = {x_w:.3} m", w + 1, side.letter()),
+                            penetration_m: delta_n,
+                            limit_m: PENETRATION_LIMIT_M,
+                        });
+                    }
+                    // non-Hertzian normal contact on the profile gap when asked for and available
+                    let gap = match self.options.normal_model {
+                        NormalModel::Hertz => None,
+                        _ if delta_n > 0.0 && k == 0 => {
+                            self.geometry.gap_samples(shift, roll_rel, side)
+                        }
+                        _ => None,
+                    };
+                    let kp_yaw = match self.options.normal_model {
+                        NormalModel::MkpYaw => sg * yaw,
+                        _ => 0.0,
+                    };
+                    let normal = if let Some(g) = gap {
+                        self.kp
+                            .solve_penetration(g, kp_yaw, delta_n, self.material.contact_modulus_pa)
+                            .map_err(|e| {
+                                StepError::Model(format!(
+                                    "wheel {}{}: KP: {e}",
+                                    w + 1,
+                                    side.letter()
+                                ))
+                            })?
+                    } else if delta_n > 0.0 {
+                        cp.hertz_constant_n_per_m1_5 * delta_n * delta_n.sqrt()
+                    } else {
+                        0.0
+                    };
+                    let use_kp = gap.is_some();
+                    // slip velocity of the wheel's material point relative to the rail (track frame)
+                    let r_c = cp.rolling_radius_m + dr;
+
+                    // the rail's vertical velocity at this contact point
+                    let rail_vz = rp[i].vz_m_s + cp.rail_lateral_offset_m * rp[i].roll_rate_rad_s;
+                    let vs_x = v_nom + vel[0] - omega * r_c - rail_vx;
+                    let vs_y = vel[1] - omega * yaw * r_c - rail_vy;
+                    // the contact of an out-of-round wheel lies ahead of the axle by r₀ dΔr/ds
+                    // (where its surface is parallel to the rail), so its material point moves
+                    // vertically at ż − V dΔr/ds: a wheel that follows its polygon does not slip
+                    let vs_z = vel[2] - v_nom * dr_ds - (rail_vz + irr_rate_z[i]);
+                    let xi = vs_x / v_nom;
+                    let eta = (vs_y * cgam + vs_z * sg * sgam) / v_nom;
+                    // spin: (ω_wheel − ω_rail)·n, n = (0, −σ sin γ, cos γ); the rail's roll rate
+                    // is about x and has no normal component
+                    let om_y = omega + beta_dot + flex_v[4];
+                    let om_z = vv[d + 5] + flex_v[5];
+                    let phi = (-sg * sgam * om_y + cgam * om_z) / v_nom;
+                    let mut fx = 0.0;
+                    let mut fy = 0.0;
+                    let mut mz = 0.0;
+                    // linear creep coefficients G a b C11, G a b C22 and the linear force's
+                    // magnitude, summed over the patches (for the implicit rail-head creep)
+                    let mut lin = [0.0; 3];
+                    let mut wear_depth = 0.0;
+                    let mut wear_number = 0.0;
+                    let input = TangentialInput {
+                        creepage: [xi, eta, phi],
+                        friction: mu,
+                        shear_modulus_pa: self.material.shear_modulus_pa,
+                        poisson_ratio: self.material.poisson_ratio,
+                    };
+                    if normal > 0.0 && use_kp {
+                        // every KP patch: tangential solve, forces summed; wear depth per pass
+                        // the largest of the patches' (Eq. 11 is a max over strips), wear
+                        // numbers summed
+                        for patch in self.kp.patches() {
+                            if patch.normal_force_n <= 0.0 {
+                                continue;
+                            }
+                            let (res, fields) = match self.options.tangential_model {
+                                TangentialModel::Fastsim => {
+                                    (self.fastsim.solve(patch, &input), self.fastsim.fields())
+                                }
+                                TangentialModel::Fastrip => {
+                                    (self.fastrip.solve(patch, &input), self.fastrip.fields())
+                                }
+                            };
+                            let res = res.map_err(|e| {
+                                StepError::Model(format!("wheel {}{}: {e}", w + 1, side.letter()))
+                            })?;
+                            fx += res.fx_n;
+                            fy += res.fy_n;
+                            mz += res.mz_nm;
+                            let l = linear_creep(
+                                self.material.shear_modulus_pa,
+                                patch.equivalent_a_m,
+                                patch.equivalent_b_m,
+                                &res.kalker,
+                                [xi, eta, phi],
+                            );
+                            (0..3).for_each(|j| lin[j] += l[j]);
+                            if self.compute_wear {
+                                let (d, wn) = band_wear(
+                                    fields,
+                                    [xi, eta, phi],
+                                    &self.options,
+                                    &mut self.strip_depth_m,
+                                    cp.wheel_lateral_offset_m,
+                                    sg,
+                                    cgam,
+                                );
+                                wear_depth = f64::max(wear_depth, d);
+                                wear_number += wn;
+                            }
+                        }
+                    } else if normal > 0.0 {
+                        // Hertz semi-axes: a, b ∝ N^{1/3} at fixed curvatures, so the elliptic
+                        // solve is redone only when the curvatures of this wheel change
+                        let cache = &mut self.hertz_cache[li];
+                        if cache.0 != cp.curvature_a_1pm || cache.1 != cp.curvature_b_1pm {
+                            if !(cp.curvature_a_1pm > 0.0 && cp.curvature_b_1pm > 0.0) {
+                                return Err(StepError::Model(format!(
                                 "wheel {}{}: Hertz needs positive relative curvatures, got A = {:.3e}, B = {:.3e} 1/m",
                                 w + 1,
                                 side.letter(),
                                 cp.curvature_a_1pm,
                                 cp.curvature_b_1pm
                             )));
+                            }
+                            let (a1, b1) = self.hertz_table.semi_axes_1n(
+                                cp.curvature_a_1pm,
+                                cp.curvature_b_1pm,
+                                self.material.contact_modulus_pa,
+                            );
+                            *cache = (cp.curvature_a_1pm, cp.curvature_b_1pm, a1, b1);
                         }
-                        let (a1, b1) = self.hertz_table.semi_axes_1n(
-                            cp.curvature_a_1pm,
-                            cp.curvature_b_1pm,
-                            self.material.contact_modulus_pa,
-                        );
-                        *cache = (cp.curvature_a_1pm, cp.curvature_b_1pm, a1, b1);
-                    }
-                    let scale = normal.cbrt();
-                    let (a_m, b_m) = (cache.2 * scale, cache.3 * scale);
-                    self.patch.set_hertz(a_m, b_m, normal, self.options.strips);
-                    let (res, fields) = match self.options.tangential_model {
-                        TangentialModel::Fastsim => (
-                            self.fastsim.solve(&self.patch, &input),
-                            self.fastsim.fields(),
-                        ),
-                        TangentialModel::Fastrip => (
-                            self.fastrip.solve(&self.patch, &input),
-                            self.fastrip.fields(),
-                        ),
-                    };
-                    let res = res.map_err(|e| {
-                        StepError::Model(format!("wheel {}{}: {e}", w + 1, side.letter()))
-                    })?;
-                    fx = res.fx_n;
-                    fy = res.fy_n;
-                    mz = res.mz_nm;
-                    lin = linear_creep(
-                        self.material.shear_modulus_pa,
-                        a_m,
-                        b_m,
-                        &res.kalker,
-                        [xi, eta, phi],
-                    );
-                    if self.compute_wear {
-                        (wear_depth, wear_number) = band_wear(
-                            fields,
+                        let scale = normal.cbrt();
+                        let (a_m, b_m) = (cache.2 * scale, cache.3 * scale);
+                        self.patch.set_hertz(a_m, b_m, normal, self.options.strips);
+                        let (res, fields) = match self.options.tangential_model {
+                            TangentialModel::Fastsim => (
+                                self.fastsim.solve(&self.patch, &input),
+                                self.fastsim.fields(),
+                            ),
+                            TangentialModel::Fastrip => (
+                                self.fastrip.solve(&self.patch, &input),
+                                self.fastrip.fields(),
+                            ),
+                        };
+                        let res = res.map_err(|e| {
+                            StepError::Model(format!("wheel {}{}: {e}", w + 1, side.letter()))
+                        })?;
+                        fx = res.fx_n;
+                        fy = res.fy_n;
+                        mz = res.mz_nm;
+                        lin = linear_creep(
+                            self.material.shear_modulus_pa,
+                            a_m,
+                            b_m,
+                            &res.kalker,
                             [xi, eta, phi],
-                            &self.options,
-                            &mut self.strip_depth_m,
-                            cp.wheel_lateral_offset_m,
-                            1.0,
-                            cgam,
                         );
+                        if self.compute_wear {
+                            (wear_depth, wear_number) = band_wear(
+                                fields,
+                                [xi, eta, phi],
+                                &self.options,
+                                &mut self.strip_depth_m,
+                                cp.wheel_lateral_offset_m,
+                                1.0,
+                                cgam,
+                            );
+                        }
                     }
+                    // force and moment on the wheel, track frame
+                    let f = [
+                        fx,
+                        fy * cgam - normal * sg * sgam,
+                        fy * sg * sgam + normal * cgam,
+                    ];
+                    let m = [0.0, -sg * sgam * mz, cgam * mz];
+                    self.vehicle
+                        .generalized_force_at(w, point, offset, f, m, &mut self.f_ext);
+                    // the creep damping's saturation factor: the larger of the secant |T|/|T_lin|
+                    // (the tangent across the force's direction) and the tangent along it for a
+                    // Johnson–Vermeulen saturation, (1 − |T|/μN)^(2/3). The secant alone fails
+                    // where the linear force is a poor guide to the force (spin on a
+                    // non-Hertzian patch: |T| ≪ |T_lin| at a tangent near the linear one), and
+                    // an underestimated damping leaves the rail-head loop explicit.
+                    let t_force = fx.hypot(fy);
+                    let sat = creep_damping_saturation(t_force, lin[2], mu * normal);
+                    self.creep_links[li] = CreepLink {
+                        active: normal > 0.0 && self.implicit_creep_active(),
+                        wheel: wi,
+                        side: i,
+                        x_m: x_w,
+                        offset,
+                        c_x: sat * lin[0] / v_nom,
+                        c_t: sat * lin[1] / v_nom,
+                        cos_g: cgam,
+                        sin_g: sg * sgam,
+                        lever_m: sg * cp.rail_lateral_offset_m * sgam - h_rail * cgam,
+                        omega_rc_m_s: omega * r_c,
+                        radius_slip_rate_m_s2: -omega * v_nom * dr_ds,
+                        polygon_vertical_slip_increment_m_s: -v_nom * (dr_ds_next - dr_ds),
+                        force_xt_n: [fx, fy],
+                        friction_limit_n: mu * normal,
+                    };
+                    let fr = [-f[0], -f[1], -f[2]];
+                    // moment about the rail's torsion axis of the force at the contact point
+                    // (lateral offset y_c, height h above the axis): (r × F)_x = y_c F_z − h F_y
+                    let mx = cp.rail_lateral_offset_m * fr[2] - h_rail * fr[1] - m[0];
+                    self.loads.push(RailLoad {
+                        wheel: wi,
+                        side,
+                        x_m: x_w,
+                        force_n: fr,
+                        moment_x_nm: mx,
+                    });
+                    // the wheel's record: forces summed over its contact points, the primary's
+                    // creepages, Eq. 11's depth the larger of the points' and Eq. 12's wear
+                    // number summed (as over the KP patches)
+                    record.normal_n += normal;
+                    (0..3).for_each(|j| record.force_track[j] += f[j]);
+                    if k == 0 {
+                        record.creepage = [xi, eta, phi];
+                    }
+                    record.wear_depth_m = record.wear_depth_m.max(wear_depth);
+                    record.wear_number_n += wear_number;
                 }
-                // force and moment on the wheel, track frame
-                let f = [
-                    fx,
-                    fy * cgam - normal * sg * sgam,
-                    fy * sg * sgam + normal * cgam,
-                ];
-                let m = [0.0, -sg * sgam * mz, cgam * mz];
-                self.vehicle
-                    .generalized_force_at(w, point, offset, f, m, &mut self.f_ext);
-                // the creep damping's saturation factor: the larger of the secant |T|/|T_lin|
-                // (the tangent across the force's direction) and the tangent along it for a
-                // Johnson–Vermeulen saturation, (1 − |T|/μN)^(2/3). The secant alone fails
-                // where the linear force is a poor guide to the force (spin on a
-                // non-Hertzian patch: |T| ≪ |T_lin| at a tangent near the linear one), and
-                // an underestimated damping leaves the rail-head loop explicit.
-                let t_force = fx.hypot(fy);
-                let sat = creep_damping_saturation(t_force, lin[2], mu * normal);
-                self.creep_links[wi] = CreepLink {
-                    active: normal > 0.0 && self.implicit_creep_active(),
-                    side: i,
-                    x_m: x_w,
-                    offset,
-                    c_x: sat * lin[0] / v_nom,
-                    c_t: sat * lin[1] / v_nom,
-                    cos_g: cgam,
-                    sin_g: sg * sgam,
-                    lever_m: sg * cp.rail_lateral_offset_m * sgam - h_rail * cgam,
-                    omega_rc_m_s: omega * r_c,
-                    radius_slip_rate_m_s2: -omega * v_nom * dr_ds,
-                    polygon_vertical_slip_increment_m_s: -v_nom * (dr_ds_next - dr_ds),
-                    force_xt_n: [fx, fy],
-                    friction_limit_n: mu * normal,
-                };
-                let fr = [-f[0], -f[1], -f[2]];
-                // moment about the rail's torsion axis of the force at the contact point
-                // (lateral offset y_c, height h above the axis): (r × F)_x = y_c F_z − h F_y
-                let mx = cp.rail_lateral_offset_m * fr[2] - h_rail * fr[1] - m[0];
-                self.loads.push(RailLoad {
-                    wheel: wi,
-                    side,
-                    x_m: x_w,
-                    force_n: fr,
-                    moment_x_nm: mx,
-                });
-                self.contacts[wi] = WheelContact {
-                    s_m,
-                    normal_n: normal,
-                    force_track: f,
-                    creepage: [xi, eta, phi],
-                    wear_depth_m: wear_depth,
-                    wear_number_n: wear_number,
-                    rail_z_m: rp[i].z_m,
-                    shift_m: shift,
-                    contact_angle_rad: cp.contact_angle_rad,
-                    contact_y_m: cp.wheel_lateral_offset_m,
-                };
+                self.contacts[wi] = record;
             }
         }
         Ok(())
@@ -1524,7 +1633,14 @@ impl CoupledSystem {
         ws.acc.clear();
         for wi in 0..n_c {
             let l = self.creep_links[wi];
-            let a = self.track.project_point(at, wi, Side::BOTH[l.side], l.x_m);
+            // a second contact point lies on its primary's rail section: the same rail
+            // accelerations (the primaries come first)
+            let a = if wi >= n_c / 2 {
+                ws.acc[wi - n_c / 2]
+            } else {
+                self.track
+                    .project_point(at, l.wheel, Side::BOTH[l.side], l.x_m)
+            };
             ws.acc.push(a);
             if !l.active {
                 // out of contact: no correction, but the rail's acceleration at the contact
@@ -1556,9 +1672,13 @@ impl CoupledSystem {
                 let (la, lb) = (self.creep_links[wp], self.creep_links[wq]);
                 let mut tot = [0.0; 4];
                 if la.side == lb.side {
-                    let w =
-                        self.track
-                            .cross_inverse_mass(Side::BOTH[la.side], wp, la.x_m, wq, lb.x_m);
+                    let w = self.track.cross_inverse_mass(
+                        Side::BOTH[la.side],
+                        la.wheel,
+                        la.x_m,
+                        lb.wheel,
+                        lb.x_m,
+                    );
                     // symmetric: Φ(x_q)ᵀM⁻¹Φ(x_p) = Φ(x_p)ᵀM⁻¹Φ(x_q)
                     ws.w[p * n + q] = w;
                     ws.w[q * n + p] = w;
@@ -1567,10 +1687,10 @@ impl CoupledSystem {
                         + la.sin_g * lb.sin_g * w[2]
                         + la.lever_m * lb.lever_m * w[3];
                 }
-                if wp / 2 == wq / 2 {
+                if la.wheel / 2 == lb.wheel / 2 {
                     for (dir, t) in tot[2..].iter_mut().enumerate() {
                         *t = self.vehicle.wheelset_cross_inverse_mass(
-                            wp / 2,
+                            la.wheel / 2,
                             la.wheel_direction(dir),
                             lb.wheel_direction(dir),
                         );
@@ -1674,7 +1794,7 @@ impl CoupledSystem {
             let [df_x, df_t] = ws.df[wi];
             let f_rail = [df_x, df_t * l.cos_g, df_t * l.sin_g];
             self.correction_loads.push(RailLoad {
-                wheel: wi,
+                wheel: l.wheel,
                 side,
                 x_m: l.x_m,
                 force_n: f_rail,
@@ -1682,14 +1802,14 @@ impl CoupledSystem {
             });
             let f_wheel = [-f_rail[0], -f_rail[1], -f_rail[2]];
             self.vehicle.generalized_force_at(
-                wi / 2,
+                l.wheel / 2,
                 WheelsetPoint::wheel(side),
                 l.offset,
                 f_wheel,
                 [0.0; 3],
                 &mut self.f_ext,
             );
-            let c = &mut self.contacts[wi];
+            let c = &mut self.contacts[l.wheel];
             (0..3).for_each(|j| c.force_track[j] += f_wheel[j]);
         }
         if !self.correction_loads.is_empty() {
@@ -1711,7 +1831,7 @@ impl CoupledSystem {
     ) {
         for wi in 0..self.creep_links.len() {
             let l = self.creep_links[wi];
-            let w = wi / 2;
+            let w = l.wheel / 2;
             let side = Side::BOTH[l.side];
             let (_, a) =
                 self.vehicle
@@ -3258,5 +3378,126 @@ mod tests {
         let emax = eta.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         println!("profile geometry: max |eta| {emax:e}");
         assert!(emax < 1e-3);
+    }
+
+    /// Model-II's rigid vehicle on the rigid track with the S1002-D1250 / CHN60 profile
+    /// geometry (cant 1/40, the table's lateral nodes `lateral_steps` over ±12 mm), smooth
+    /// track, two-point contact as asked.
+    fn profile_rigid_track_system(two_point_contact: bool, lateral_steps: usize) -> CoupledSystem {
+        use polywear_contact::geometry::{ContactGeometryTable, WheelsetSetup};
+        use polywear_contact::profile::Profile;
+        let table = ContactGeometryTable::build(
+            &Profile::builtin("S1002-D1250").unwrap(),
+            &Profile::builtin("CHN60").unwrap(),
+            &WheelsetSetup {
+                nominal_radius_m: 0.625,
+                lateral_steps,
+                ..WheelsetSetup::default()
+            },
+        )
+        .unwrap();
+        CoupledSystem::new(
+            Flexibility::II,
+            rigid_vehicle(),
+            Box::new(RigidTrack),
+            Box::new(ProfileContact::new(table, 2.06e11, 0.28).unwrap()),
+            Box::new(SmoothTrack),
+            PassOptions {
+                two_point_contact,
+                ..PassOptions::default()
+            },
+        )
+        .unwrap()
+    }
+
+    /// The wheel's force (track frame) of the left wheel of wheelset 1 at lateral shift
+    /// `y_m`, held at `approach_m` below the touch of its lowest point (no roll, at rest).
+    fn left_wheel_force(sys: &mut CoupledSystem, y_m: f64, approach_m: f64) -> WheelContact {
+        let n = sys.n_vehicle();
+        let d = sys.vehicle.wheelsets[0].rigid_dof;
+        let (cp, _) = sys.geometry.lookup_with_second(y_m, 0.0, Side::Left);
+        let mut xv = vec![0.0; n];
+        xv[d + 1] = y_m;
+        xv[d + 2] = cp.drop_m - approach_m;
+        sys.creepages_at_state(&xv, &vec![0.0; n]).unwrap();
+        sys.contacts[0]
+    }
+
+    /// Two-point contact on S1002-D1250 / CHN60 (cant 1/40), the left wheel shifted towards
+    /// its flange and held 60 µm below the touch of its lowest point: near 5.5 mm the flange
+    /// root comes into contact beside the tread.
+    /// - Each point carries Hertz's `K (δ cos γ)^1.5` of its own compression, the second's
+    ///   `δ − gap offset`, and the wheel's normal force is their sum (exact up to round-off:
+    ///   1e-9). The single-point model carries the lowest point's alone.
+    /// - Where the lower point changes from the tread to the flange root, the two-point force
+    ///   is the profiles' and not the table's: within ±0.1 mm of the change it is within 2 %
+    ///   of the force from a table of 0.02 mm steps (measured 0.10 %: bilinear interpolation
+    ///   of each point on its own, O(h²)). The single-point force differs by 40 % there
+    ///   (asserted > 10 %): its lookup blends a tread point with a flange-root point, angle
+    ///   and curvature included, across the table cell, and the contact jumps.
+    /// - Both points' creep links are active, the second's after all primaries.
+    #[test]
+    fn two_point_contact_shares_the_load_and_is_continuous_where_the_lower_point_changes() {
+        let approach = 60e-6;
+        let mut two = profile_rigid_track_system(true, 241);
+        let mut one = profile_rigid_track_system(false, 241);
+        // the change of the lower point: the primary's position on the wheel jumps
+        let mut y_swap = None;
+        let mut prev = two.geometry.lookup_with_second(5.0e-3, 0.0, Side::Left).0;
+        for k in 1..=400 {
+            let y = 5.0e-3 + k as f64 * 2.5e-6;
+            let cp = two.geometry.lookup_with_second(y, 0.0, Side::Left).0;
+            if (cp.wheel_lateral_offset_m - prev.wheel_lateral_offset_m).abs() > 5e-3 {
+                y_swap = Some(y);
+                break;
+            }
+            prev = cp;
+        }
+        let y_swap = y_swap.expect("the flange root becomes the lower point within 5-6 mm");
+        assert!(two.options.two_point_contact && PassOptions::default().two_point_contact);
+        println!("lower point changes at {:.4} mm", y_swap * 1e3);
+        // load sharing at a shift with both points in contact
+        let y = y_swap - 20e-6;
+        let (p, s) = two.geometry.lookup_with_second(y, 0.0, Side::Left);
+        let s = s.expect("a second point near the change");
+        let gap = p.drop_m - s.drop_m;
+        assert!(gap > 0.0 && gap < approach, "second point's gap {gap:e}");
+        let hertz = |c: &ContactPoint, delta_v: f64| {
+            let dn = delta_v * c.contact_angle_rad.cos();
+            c.hertz_constant_n_per_m1_5 * dn * dn.sqrt()
+        };
+        let expected = hertz(&p, approach) + hertz(&s, approach - gap);
+        let got = left_wheel_force(&mut two, y, approach).normal_n;
+        assert!(
+            (got - expected).abs() < 1e-9 * expected,
+            "two-point normal force {got} N, Hertz on each point {expected} N"
+        );
+        assert!(two.creep_links[0].active && two.creep_links[8].active);
+        let single = left_wheel_force(&mut one, y, approach).normal_n;
+        let primary_only = hertz(&one.geometry.lookup(y, 0.0, Side::Left), approach);
+        assert!((single - primary_only).abs() < 1e-9 * primary_only);
+        assert!(!one.creep_links[8].active);
+        println!(
+            "at {:.4} mm: two-point {got:.0} N (second point {:.0} N), single {single:.0} N",
+            y * 1e3,
+            hertz(&s, approach - gap)
+        );
+        // the force is the profiles', not the table's: against a table of 0.02 mm steps
+        let mut two_fine = profile_rigid_track_system(true, 1201);
+        let mut one_fine = profile_rigid_track_system(false, 1201);
+        let f = |sys: &mut CoupledSystem, y: f64| {
+            let c = left_wheel_force(sys, y, approach);
+            [c.force_track[1], c.force_track[2]]
+        };
+        let rel = |a: [f64; 2], b: [f64; 2]| (a[0] - b[0]).hypot(a[1] - b[1]) / b[0].hypot(b[1]);
+        let (mut worst_two, mut worst_one) = (0.0f64, 0.0f64);
+        for k in 0..=40 {
+            let y = y_swap - 100e-6 + k as f64 * 5e-6;
+            worst_two = worst_two.max(rel(f(&mut two, y), f(&mut two_fine, y)));
+            worst_one = worst_one.max(rel(f(&mut one, y), f(&mut one_fine, y)));
+        }
+        println!("largest difference from the 0.02 mm table within ±0.1 mm of the change: two-point {:.2} %, single-point {:.1} %", 100.0 * worst_two, 100.0 * worst_one);
+        assert!(worst_two < 0.02, "two-point: {worst_two}");
+        assert!(worst_one > 0.1, "single-point: {worst_one}");
     }
 }

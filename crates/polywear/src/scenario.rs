@@ -283,6 +283,15 @@ pub struct ContactSection {
     /// element: on element values the USFD wear depends on `elements_along_x` (4× between
     /// 20 and 1280); with 4 sub-steps it is within 0.6 % of the converged value.
     pub wear_substeps: usize,
+    /// Two-point contact with Hertz (default true): where the wheel/rail gap has a second
+    /// local minimum (a flange root or a second tread point, found by the geometry table
+    /// within 2 mm of the lowest) and it is compressed too, it is a contact of its own
+    /// (Hertz patch, creepages, FASTSIM, creep damping), the forces summed on the wheel and
+    /// the rail; Eq. 11's depth is the larger of the two points' within the tread band.
+    /// With false the contact is the lowest point alone and jumps where the second minimum
+    /// becomes the lower (as before December 2026). No effect with the KP models, whose
+    /// patches cover the whole gap.
+    pub two_point_contact: bool,
 }
 
 impl Default for ContactSection {
@@ -299,6 +308,7 @@ impl Default for ContactSection {
             strips: 15,
             elements_along_x: 20,
             wear_substeps: polywear_contact::patch::DEFAULT_WEAR_SUBSTEPS,
+            two_point_contact: true,
         }
     }
 }
