@@ -968,14 +968,19 @@ impl ContactGeometryTable {
         }
     }
 
-    /// [`ContactGeometryTable::lookup`] for a two-point contact: where all four surrounding
-    /// nodes have two contact points, each point is interpolated with its own kind (matched
-    /// by its position on the wheel profile, so that a tread point is never mixed with a
+    /// [`ContactGeometryTable::lookup`] for a two-point contact. Each of the two contact
+    /// points is interpolated with its own kind (matched by its position on the wheel
+    /// profile against a node that has both, so that a tread point is never mixed with a
     /// flange-root point where the lower of the two changes between nodes), each with its
     /// own drop; the lower one (the larger drop) is then the primary and the other the
-    /// second, `gap_offset_m` their difference. Elsewhere it is [`ContactGeometryTable::lookup`].
-    /// (`lookup` mixes the nodes' primaries: across the cell where the lower point changes
-    /// it blends a tread point with a flange-root point, angle and curvature included.)
+    /// second, `gap_offset_m` their difference (≥ 0). At a node where one of the kinds is
+    /// missing (no second minimum there) that kind counts as `second_point_max_gap_m`
+    /// above the node's contact, with the geometry of the node that has it: the second
+    /// point fades out across the cell instead of switching at its middle, so the forces
+    /// stay continuous. Without a second point at any of the four nodes it is
+    /// [`ContactGeometryTable::lookup`]. (`lookup` mixes the nodes' primaries: across the
+    /// cell where the lower point changes it blends a tread point with a flange-root point,
+    /// angle and curvature included, and it takes the second point from the nearest node.)
     pub fn lookup_two_point(
         &self,
         lateral_shift_m: f64,
@@ -984,29 +989,27 @@ impl ContactGeometryTable {
     ) -> ContactPointGeometry {
         let c = self.cell_of(lateral_shift_m, roll_rad, side);
         let nodes = c.nodes.map(|k| &self.nodes[k]);
-        let (Some(s00), Some(s10), Some(s01), Some(s11)) = (
-            nodes[0].second,
-            nodes[1].second,
-            nodes[2].second,
-            nodes[3].second,
-        ) else {
+        // the reference kinds: the first node with both points
+        let Some((ref_a, ref_b)) = nodes.iter().find_map(|n| n.second.map(|q| (n.primary, q)))
+        else {
             return self.lookup(lateral_shift_m, roll_rad, side);
         };
-        let seconds = [s00, s10, s01, s11];
-        // kind A: the point nearest to the first node's primary on the wheel profile
-        let y_ref = nodes[0].primary.wheel_lateral_m;
-        let mut a = [nodes[0].primary; 4];
-        let mut b = [s00; 4];
+        let far = self.pair.setup.second_point_max_gap_m;
+        let near_a = |p: &ContactPoint| {
+            (p.wheel_lateral_m - ref_a.wheel_lateral_m).abs()
+                <= (p.wheel_lateral_m - ref_b.wheel_lateral_m).abs()
+        };
+        let mut a = [ref_a; 4];
+        let mut b = [ref_b; 4];
         let mut drop = [[0.0; 2]; 4];
         for k in 0..4 {
-            let (p, q) = (nodes[k].primary, seconds[k]);
-            let d = nodes[k].wheel_centre_drop_m;
-            let (dp, dq) = (d, d - q.gap_offset_m);
-            if (q.wheel_lateral_m - y_ref).abs() < (p.wheel_lateral_m - y_ref).abs() {
-                (a[k], b[k], drop[k]) = (q, p, [dq, dp]);
-            } else {
-                (a[k], b[k], drop[k]) = (p, q, [dp, dq]);
-            }
+            let (p, d) = (nodes[k].primary, nodes[k].wheel_centre_drop_m);
+            (a[k], b[k], drop[k]) = match nodes[k].second {
+                Some(q) if near_a(&p) || !near_a(&q) => (p, q, [d, d - q.gap_offset_m]),
+                Some(q) => (q, p, [d - q.gap_offset_m, d]),
+                None if near_a(&p) => (p, ref_b, [d, d - far]),
+                None => (ref_a, p, [d - far, d]),
+            };
         }
         let w = c.weights;
         let pa = mix_points(&w, [&a[0], &a[1], &a[2], &a[3]]);
@@ -1029,12 +1032,13 @@ impl ContactGeometryTable {
             wheel_transverse_curvature_1pm: primary.wheel_transverse_curvature_1pm,
             rail_transverse_curvature_1pm: primary.rail_transverse_curvature_1pm,
             primary,
-            second: Some(second),
+            second: (second.gap_offset_m < far).then_some(second),
         }
     }
 
     /// The table cell of a lookup: its four nodes (indices into `nodes`, in the order
     /// 00, 10, 01, 11), their bilinear weights and the nearest node.
+    #[inline]
     fn cell_of(&self, lateral_shift_m: f64, roll_rad: f64, side: Side) -> TableCell {
         let th = side.sign() * roll_rad;
         let u = side.sign() * lateral_shift_m + self.pair.r0 * th.sin();
@@ -1172,6 +1176,7 @@ fn mix_points(w: &[f64; 4], p: [&ContactPoint; 4]) -> ContactPoint {
     }
 }
 
+#[inline]
 fn cell(x: f64, x0: f64, dx: f64, n: usize) -> (usize, f64) {
     let t = ((x - x0) / dx).clamp(0.0, (n - 1) as f64);
     let t = if t.is_nan() { 0.0 } else { t };

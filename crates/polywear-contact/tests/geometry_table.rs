@@ -252,3 +252,85 @@ fn geometry_gap_nearest_is_node_gap() {
         }
     }
 }
+
+/// The two-point lookup (`lookup_two_point`) on S1002-D1250 / CHN60 (1:40, the dynamics'
+/// profiles), left wheel, at roll 0 (a table node) and 1.3 mrad (between nodes), over
+/// shifts 3–8 mm in 1 µm steps, where the flange root comes in beside the tread:
+/// - the second point's extra gap is never negative (the primary is the lower point);
+/// - a wheel held 60 µm below the touch of its lowest point has the compressions
+///   `δ − gap_i` of its points; their measure `Σ max(0, δ − gap_i)^{3/2}` (the Hertz load at
+///   equal stiffness) changes by at most 2 % of `δ^{3/2}` per µm (a point's smooth approach
+///   gives ≈ 0.8 % per µm; a point that appears or vanishes within reach jumps by up to
+///   100 %; the single-point `lookup`'s nearest-node second point would, where a node
+///   lacks it within reach: on these profiles it does not happen in this sweep, both give
+///   about 0.5 %);
+/// - against the exact search at the same positions, off the nodes, where a second point
+///   is reported, the lower point's drop is within 2 µm and, where both report it within
+///   reach, its extra gap within 5 µm (bilinear interpolation over 0.1 mm cells; 2 µm is
+///   3 % of the static approach). (Outside the two-point region, where the contact runs up
+///   the flange at 6.5–6.6 mm, both lookups' drop is up to 14 µm off the exact search at
+///   the default 0.1 mm table step: the flange's own steep transition.)
+#[test]
+fn geometry_two_point_lookup_is_continuous_and_follows_the_exact_second_minimum() {
+    let setup = WheelsetSetup {
+        nominal_radius_m: 0.625,
+        ..WheelsetSetup::default()
+    };
+    let wheel = Profile::builtin("S1002-D1250").unwrap();
+    let rail = Profile::builtin("CHN60").unwrap();
+    let table = ContactGeometryTable::build(&wheel, &rail, &setup).unwrap();
+    let pair = WheelRailPair::new(&wheel, &rail, &setup).unwrap();
+    let delta: f64 = 60e-6;
+    let measure = |g: &polywear_contact::geometry::ContactPointGeometry| {
+        let mut m = delta.powf(1.5);
+        if let Some(s) = g.second {
+            m += (delta - s.gap_offset_m).max(0.0).powf(1.5);
+        }
+        m
+    };
+    for roll in [0.0, 1.3e-3] {
+        let (mut worst_two, mut worst_one) = (0.0f64, 0.0f64);
+        let mut last: Option<(f64, f64)> = None;
+        let (mut worst_drop, mut worst_gap, mut compared) = (0.0f64, 0.0f64, 0);
+        for k in 0..=5000 {
+            let y = 3e-3 + k as f64 * 1e-6;
+            let g2 = table.lookup_two_point(y, roll, Side::Left);
+            let g1 = table.lookup(y, roll, Side::Left);
+            if let Some(s) = g2.second {
+                assert!(s.gap_offset_m >= 0.0, "negative extra gap at {y}");
+            }
+            let (m2, m1) = (measure(&g2), measure(&g1));
+            if let Some((l2, l1)) = last {
+                worst_two = worst_two.max((m2 - l2).abs() / delta.powf(1.5));
+                worst_one = worst_one.max((m1 - l1).abs() / delta.powf(1.5));
+            }
+            last = Some((m2, m1));
+            if k % 37 == 0 {
+                let exact = pair.contact(y, roll).unwrap();
+                if g2.second.is_some() || exact.second.is_some() {
+                    let e = (g2.wheel_centre_drop_m - exact.wheel_centre_drop_m).abs();
+                    worst_drop = worst_drop.max(e);
+                }
+                if let (Some(a), Some(b)) = (g2.second, exact.second) {
+                    if a.gap_offset_m < delta && b.gap_offset_m < delta {
+                        worst_gap = worst_gap.max((a.gap_offset_m - b.gap_offset_m).abs());
+                        compared += 1;
+                    }
+                }
+            }
+        }
+        println!(
+            "roll {roll}: largest change per µm of the compression measure: two-point {:.2} %, single-point lookup {:.1} %; against the exact search: drop {:.2} µm, second point's extra gap {:.2} µm ({compared} points)",
+            100.0 * worst_two,
+            100.0 * worst_one,
+            worst_drop * 1e6,
+            worst_gap * 1e6
+        );
+        assert!(worst_two < 0.02, "two-point measure jumps by {worst_two}");
+        assert!(worst_drop < 2e-6, "drop off by {worst_drop}");
+        assert!(
+            compared > 0 && worst_gap < 5e-6,
+            "extra gap off by {worst_gap}"
+        );
+    }
+}

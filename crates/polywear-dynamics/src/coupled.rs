@@ -671,15 +671,16 @@ struct CreepLink {
 }
 
 impl CreepLink {
-    /// A contact point out of contact, kept at the wheel's section and primary point (so
-    /// that its rail and wheel accelerations are those of the step it enters contact).
-    fn idle(wheel: usize, side: usize, x_m: f64, primary: ContactPoint) -> Self {
+    /// A contact point out of contact, kept at the wheel's section and at the point's
+    /// `offset` on the wheel (its own where known, else the last one), so that its rail and
+    /// wheel accelerations are those of the step it enters contact.
+    fn idle(wheel: usize, side: usize, x_m: f64, offset: [f64; 3]) -> Self {
         CreepLink {
             active: false,
             wheel,
             side,
             x_m,
-            offset: [0.0, primary.wheel_lateral_offset_m, 0.0],
+            offset,
             ..CreepLink::default()
         }
     }
@@ -970,7 +971,7 @@ impl CoupledSystem {
         let n_w = vehicle.wheelsets.len();
         let mut sys = CoupledSystem {
             f_ext: vec![0.0; vehicle.n_dof],
-            loads: Vec::with_capacity(2 * n_w),
+            loads: Vec::with_capacity(4 * n_w),
             contacts: vec![WheelContact::default(); 2 * n_w],
             strip_depth_m: Vec::with_capacity(64),
             vehicle,
@@ -1017,7 +1018,7 @@ impl CoupledSystem {
             creep_yaw_slip_rate: vec![0.0; 4 * n_w],
             creep_prev_wheel_acc: vec![[0.0; 3]; 4 * n_w],
             velocity_coefficients: (options.time_step_s, 0.0),
-            correction_loads: Vec::with_capacity(2 * n_w),
+            correction_loads: Vec::with_capacity(4 * n_w),
             creep_work: CreepWork {
                 df: vec![[0.0; 2]; 4 * n_w],
                 ..CreepWork::default()
@@ -1283,6 +1284,10 @@ impl CoupledSystem {
                     }
                     _ => (self.geometry.lookup(shift, roll_rel, side), None),
                 };
+                // the creep links' step-to-step history (the implicit correction's a_{n−1})
+                // follows the physical point: where the lower point changes (tread ↔ flange
+                // root) the primary's slot now holds the point that was the second
+                self.follow_contact_points(wi, n_wheels, primary, second);
                 let point = WheelsetPoint::wheel(side);
                 let (_, flex_v) = self.vehicle.flexible_point_motion(xv, vv, w, point);
                 // the out-of-roundness under the contact and its slope, now and one step on
@@ -1335,19 +1340,27 @@ impl CoupledSystem {
                         (0, _) => primary,
                         (_, Some(c)) => c,
                         _ => {
-                            self.creep_links[li] = CreepLink::idle(wi, i, x_w, primary);
+                            let off = self.creep_links[li].offset;
+                            self.creep_links[li] = CreepLink::idle(wi, i, x_w, off);
                             continue;
                         }
                     };
                     let offset = [0.0, cp.wheel_lateral_offset_m, 0.0];
                     let (u, vel) = self.vehicle.point_kinematics(xv, vv, w, point, offset);
                     // seed Eq. 4: vertical compression, then normal compression
-                    let delta_v = cp.drop_m - (u[2] - z_rail) + dr;
+                    // The table's drop includes the wheel's rotation by the relative roll
+                    // about its reference point (the tape circle's), so the wheel's vertical
+                    // is taken there: the rigid roll's θ·y_c at the contact's offset y_c
+                    // would count the rotation twice (≈ 25 µm at 1 mrad on a flange-root
+                    // point 25 mm off the tape circle). The flexible rotations at the offset
+                    // are not in the table and stay.
+                    let u_z = u[2] - xv[d + 3] * offset[1];
+                    let delta_v = cp.drop_m - (u_z - z_rail) + dr;
                     let (sgam, cgam) = cp.contact_angle_rad.sin_cos();
                     let delta_n = delta_v * cgam;
                     if k == 1 && !(delta_n > 0.0) {
                         // the second point is not in contact
-                        self.creep_links[li] = CreepLink::idle(wi, i, x_w, primary);
+                        self.creep_links[li] = CreepLink::idle(wi, i, x_w, offset);
                         continue;
                     }
                     if !(delta_n <= PENETRATION_LIMIT_M) {
@@ -1580,6 +1593,39 @@ impl CoupledSystem {
             }
         }
         Ok(())
+    }
+
+    /// Keep the creep links' histories with their physical contact points: wheel `wi`'s
+    /// primary link is `wi`, its second `n_wheels + wi`. When the points now looked up are
+    /// nearer (on the wheel) to the other slot's last point than to their own — the lower
+    /// point changed between the tread and the flange root, or the point left in contact
+    /// was the second — the two slots' histories (rail and wheel accelerations of the last
+    /// step, Hertz cache) are exchanged.
+    fn follow_contact_points(
+        &mut self,
+        wi: usize,
+        n_wheels: usize,
+        primary: ContactPoint,
+        second: Option<ContactPoint>,
+    ) {
+        let s = n_wheels + wi;
+        let (prev0, prev1) = (
+            self.creep_links[wi].offset[1],
+            self.creep_links[s].offset[1],
+        );
+        let p = primary.wheel_lateral_offset_m;
+        let swap = match second {
+            Some(q) => {
+                let q = q.wheel_lateral_offset_m;
+                (p - prev1).abs() + (q - prev0).abs() < (p - prev0).abs() + (q - prev1).abs()
+            }
+            None => self.creep_links[s].active && (p - prev1).abs() < (p - prev0).abs(),
+        };
+        if swap {
+            self.creep_prev_acc.swap(wi, s);
+            self.creep_prev_wheel_acc.swap(wi, s);
+            self.hertz_cache.swap(wi, s);
+        }
     }
 
     /// The implicit rail-head creep correction is used: asked for, and no rail-velocity
@@ -1815,6 +1861,14 @@ impl CoupledSystem {
         if !self.correction_loads.is_empty() {
             self.track
                 .add_load_accelerations(&self.correction_loads, at);
+        }
+        // an idle second point's a_{n−1} is its section's corrected acceleration, which its
+        // primary holds (the same rail section)
+        let half = n_c / 2;
+        for li in half..n_c {
+            if !self.creep_links[li].active {
+                self.creep_prev_acc[li] = self.creep_prev_acc[li - half];
+            }
         }
     }
 
@@ -3410,55 +3464,65 @@ mod tests {
         .unwrap()
     }
 
-    /// The wheel's force (track frame) of the left wheel of wheelset 1 at lateral shift
-    /// `y_m`, held at `approach_m` below the touch of its lowest point (no roll, at rest).
-    fn left_wheel_force(sys: &mut CoupledSystem, y_m: f64, approach_m: f64) -> WheelContact {
+    /// The contact record of the left wheel of wheelset 1 at lateral shift `y_m` and roll
+    /// `roll_rad` with the wheel's reference point at `z_m` (at rest, rigid track).
+    fn left_wheel_at(sys: &mut CoupledSystem, y_m: f64, roll_rad: f64, z_m: f64) -> WheelContact {
         let n = sys.n_vehicle();
         let d = sys.vehicle.wheelsets[0].rigid_dof;
-        let (cp, _) = sys.geometry.lookup_with_second(y_m, 0.0, Side::Left);
+        let b = sys.vehicle.wheelsets[0].rolling_semi_distance_m;
         let mut xv = vec![0.0; n];
         xv[d + 1] = y_m;
-        xv[d + 2] = cp.drop_m - approach_m;
+        xv[d + 3] = roll_rad;
+        // the left wheel's reference point at z_m: the centre lower by b·roll
+        xv[d + 2] = z_m - b * roll_rad;
         sys.creepages_at_state(&xv, &vec![0.0; n]).unwrap();
         sys.contacts[0]
     }
 
     /// Two-point contact on S1002-D1250 / CHN60 (cant 1/40), the left wheel shifted towards
-    /// its flange and held 60 µm below the touch of its lowest point: near 5.5 mm the flange
-    /// root comes into contact beside the tread.
-    /// - Each point carries Hertz's `K (δ cos γ)^1.5` of its own compression, the second's
-    ///   `δ − gap offset`, and the wheel's normal force is their sum (exact up to round-off:
-    ///   1e-9). The single-point model carries the lowest point's alone.
-    /// - Where the lower point changes from the tread to the flange root, the two-point force
-    ///   is the profiles' and not the table's: within ±0.1 mm of the change it is within 2 %
-    ///   of the force from a table of 0.02 mm steps (measured 0.10 %: bilinear interpolation
-    ///   of each point on its own, O(h²)). The single-point force differs by 40 % there
-    ///   (asserted > 10 %): its lookup blends a tread point with a flange-root point, angle
-    ///   and curvature included, across the table cell, and the contact jumps.
-    /// - Both points' creep links are active, the second's after all primaries.
+    /// its flange: near 5.5 mm the flange root comes into contact beside the tread.
+    /// - Held 60 µm below the touch of its lowest point, each point carries Hertz's
+    ///   `K (δ cos γ)^1.5` of its own compression, the second's `δ − gap offset`, and the
+    ///   wheel's normal force is their sum (round-off: 1e-9); both points' creep links are
+    ///   active. The single-point model carries the lowest point's alone.
+    /// - Across the shift where the lower point changes from the tread to the flange root,
+    ///   at a wheel height that follows the touch of the lowest point (60 µm below it, taken
+    ///   from a table of 0.02 mm steps, at roll 0 and at 2 mrad, where the roll is between
+    ///   table nodes), the two-point force is the profiles' and not the table's: within 2 %
+    ///   of the force on the five times finer table (bilinear interpolation of each point
+    ///   with its own kind converges as h²; measured well below 1 %), and its largest change
+    ///   between neighbouring 5 µm shifts is within 1.5 × the finer table's (no jump). The
+    ///   single-point force there is more than 10 % off the finer table's (its lookup blends
+    ///   a tread point with a flange-root point, angle and curvature, across the 0.1 mm cell).
     #[test]
     fn two_point_contact_shares_the_load_and_is_continuous_where_the_lower_point_changes() {
         let approach = 60e-6;
         let mut two = profile_rigid_track_system(true, 241);
         let mut one = profile_rigid_track_system(false, 241);
-        // the change of the lower point: the primary's position on the wheel jumps
-        let mut y_swap = None;
-        let mut prev = two.geometry.lookup_with_second(5.0e-3, 0.0, Side::Left).0;
-        for k in 1..=400 {
-            let y = 5.0e-3 + k as f64 * 2.5e-6;
-            let cp = two.geometry.lookup_with_second(y, 0.0, Side::Left).0;
-            if (cp.wheel_lateral_offset_m - prev.wheel_lateral_offset_m).abs() > 5e-3 {
-                y_swap = Some(y);
-                break;
-            }
-            prev = cp;
-        }
-        let y_swap = y_swap.expect("the flange root becomes the lower point within 5-6 mm");
+        let mut two_fine = profile_rigid_track_system(true, 1201);
+        let mut one_fine = profile_rigid_track_system(false, 1201);
         assert!(two.options.two_point_contact && PassOptions::default().two_point_contact);
+        let second_slot = 2 * two.vehicle.wheelsets.len();
+        // the change of the lower point: the primary's position on the wheel jumps
+        let lower = |sys: &CoupledSystem, y: f64, roll: f64| {
+            sys.geometry.lookup_with_second(y, roll, Side::Left)
+        };
+        let change_at = |sys: &CoupledSystem, roll: f64| {
+            let mut prev = lower(sys, 3.5e-3, roll).0;
+            (1..=1000).find_map(|k| {
+                let y = 3.5e-3 + k as f64 * 2.5e-6;
+                let cp = lower(sys, y, roll).0;
+                let jumped = (cp.wheel_lateral_offset_m - prev.wheel_lateral_offset_m).abs() > 5e-3;
+                prev = cp;
+                jumped.then_some(y)
+            })
+        };
+        let y_swap = change_at(&two, 0.0);
+        let y_swap = y_swap.expect("the flange root becomes the lower point within 3.5-6 mm");
         println!("lower point changes at {:.4} mm", y_swap * 1e3);
         // load sharing at a shift with both points in contact
         let y = y_swap - 20e-6;
-        let (p, s) = two.geometry.lookup_with_second(y, 0.0, Side::Left);
+        let (p, s) = lower(&two, y, 0.0);
         let s = s.expect("a second point near the change");
         let gap = p.drop_m - s.drop_m;
         assert!(gap > 0.0 && gap < approach, "second point's gap {gap:e}");
@@ -3467,37 +3531,58 @@ mod tests {
             c.hertz_constant_n_per_m1_5 * dn * dn.sqrt()
         };
         let expected = hertz(&p, approach) + hertz(&s, approach - gap);
-        let got = left_wheel_force(&mut two, y, approach).normal_n;
+        let got = left_wheel_at(&mut two, y, 0.0, p.drop_m - approach).normal_n;
         assert!(
             (got - expected).abs() < 1e-9 * expected,
             "two-point normal force {got} N, Hertz on each point {expected} N"
         );
-        assert!(two.creep_links[0].active && two.creep_links[8].active);
-        let single = left_wheel_force(&mut one, y, approach).normal_n;
-        let primary_only = hertz(&one.geometry.lookup(y, 0.0, Side::Left), approach);
-        assert!((single - primary_only).abs() < 1e-9 * primary_only);
-        assert!(!one.creep_links[8].active);
+        assert!(two.creep_links[0].active && two.creep_links[second_slot].active);
+        let p1 = one.geometry.lookup(y, 0.0, Side::Left);
+        let single = left_wheel_at(&mut one, y, 0.0, p1.drop_m - approach).normal_n;
+        assert!((single - hertz(&p1, approach)).abs() < 1e-9 * single);
         println!(
             "at {:.4} mm: two-point {got:.0} N (second point {:.0} N), single {single:.0} N",
             y * 1e3,
             hertz(&s, approach - gap)
         );
-        // the force is the profiles', not the table's: against a table of 0.02 mm steps
-        let mut two_fine = profile_rigid_track_system(true, 1201);
-        let mut one_fine = profile_rigid_track_system(false, 1201);
-        let f = |sys: &mut CoupledSystem, y: f64| {
-            let c = left_wheel_force(sys, y, approach);
+        // across the change, against the finer table at the same wheel height
+        let force = |sys: &mut CoupledSystem, y: f64, roll: f64, z: f64| {
+            let c = left_wheel_at(sys, y, roll, z);
             [c.force_track[1], c.force_track[2]]
         };
-        let rel = |a: [f64; 2], b: [f64; 2]| (a[0] - b[0]).hypot(a[1] - b[1]) / b[0].hypot(b[1]);
-        let (mut worst_two, mut worst_one) = (0.0f64, 0.0f64);
-        for k in 0..=40 {
-            let y = y_swap - 100e-6 + k as f64 * 5e-6;
-            worst_two = worst_two.max(rel(f(&mut two, y), f(&mut two_fine, y)));
-            worst_one = worst_one.max(rel(f(&mut one, y), f(&mut one_fine, y)));
+        let dist = |a: [f64; 2], b: [f64; 2]| (a[0] - b[0]).hypot(a[1] - b[1]);
+        for roll in [0.0, 2e-3] {
+            let y_swap = change_at(&two, roll).expect("a change of the lower point");
+            let (mut worst_two, mut worst_one) = (0.0f64, 0.0f64);
+            let (mut step_two, mut step_fine) = (0.0f64, 0.0f64);
+            let mut last: Option<([f64; 2], [f64; 2])> = None;
+            for k in 0..=40 {
+                let y = y_swap - 100e-6 + k as f64 * 5e-6;
+                let z = lower(&two_fine, y, roll).0.drop_m - approach;
+                let fine = force(&mut two_fine, y, roll, z);
+                let f2 = force(&mut two, y, roll, z);
+                let f1 = force(&mut one, y, roll, z);
+                let f1_fine = force(&mut one_fine, y, roll, z);
+                worst_two = worst_two.max(dist(f2, fine) / fine[0].hypot(fine[1]));
+                worst_one = worst_one.max(dist(f1, f1_fine) / f1_fine[0].hypot(f1_fine[1]));
+                if let Some((l2, lf)) = last {
+                    step_two = step_two.max(dist(f2, l2));
+                    step_fine = step_fine.max(dist(fine, lf));
+                }
+                last = Some((f2, fine));
+            }
+            println!(
+                "roll {roll}: change at {:.4} mm; off the 0.02 mm table within ±0.1 mm of it: two-point {:.2} %, single-point {:.1} %; largest change per 5 µm: two-point {step_two:.0} N, fine table {step_fine:.0} N",
+                y_swap * 1e3,
+                100.0 * worst_two,
+                100.0 * worst_one
+            );
+            assert!(worst_two < 0.02, "two-point at roll {roll}: {worst_two}");
+            assert!(
+                step_two < 1.5 * step_fine,
+                "{step_two} N against {step_fine} N"
+            );
+            assert!(worst_one > 0.1, "single-point at roll {roll}: {worst_one}");
         }
-        println!("largest difference from the 0.02 mm table within ±0.1 mm of the change: two-point {:.2} %, single-point {:.1} %", 100.0 * worst_two, 100.0 * worst_one);
-        assert!(worst_two < 0.02, "two-point: {worst_two}");
-        assert!(worst_one > 0.1, "single-point: {worst_one}");
     }
 }

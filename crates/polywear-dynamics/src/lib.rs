@@ -108,8 +108,10 @@
 //! the smooth track 15 % off a 6.25e-6 s reference (now 1.5 %, test
 //! `lumped_track_wear_iteration_converges_at_the_default_step`); the flat case on the
 //! class-5 track (Model-III) 102 % off in orders 16–25 (44 % in session 7, 46.5 % with
-//! session 8's kinematic radius term: what is left is carried by
-//! flange-root approaches, physics.md "Time step and convergence"). It replaces the former
+//! session 8's kinematic radius term, carried by single-point flange-root approaches; 14 %
+//! with session 9's two-point contact, [`coupled::PassOptions::two_point_contact`],
+//! physics.md "Time step and convergence"). Each contact point of a wheel has its own
+//! link: a second (flange-root) point joins the solve of its rail and wheelset. It replaces the former
 //! 100 Hz low-pass of the rail's velocity in the creepage
 //! (`PassOptions::rail_lateral_velocity_filter_hz`, still available, which switches the
 //! correction off), whose attenuation (gain 0.61 at 130 Hz) moved the fastest-growing order
