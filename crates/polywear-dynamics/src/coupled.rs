@@ -260,7 +260,8 @@ impl ContactGeometrySource for ConicalContact {
 }
 
 /// The contact crate's profile-based geometry table as a [`ContactGeometrySource`]
-/// (primary contact point; Hertz on the local curvatures).
+/// (the primary contact point and, for two-point contact, a second one from
+/// `ContactGeometryTable::lookup_two_point`; Hertz on the local curvatures).
 ///
 /// Mapping of the table's side-local quantities (geometry module docs): the contact's
 /// track-frame lateral position is `σ η`; its offset on the wheel relative to the nominal

@@ -42,6 +42,12 @@
 //!
 //! Session 8 (the creepage's kinematic terms, quiet machine, one run each): Hertz + FASTSIM
 //! Model-I 1.42, Model-II 0.91, Model-III 0.90; MKP-Yaw + FaStrip Model-III 0.40.
+//! Session 9 (quiet machine, one run each): Hertz + FASTSIM Model-I 1.28, Model-II 0.87,
+//! Model-III 0.84 — the two-point contact's flange-root contacts on the class-5 track are
+//! contacts of their own, with large slip and so many sub-grid steps (on a smooth track the
+//! profile bench is unchanged, 1.13) —; MKP-Yaw + FaStrip Model-III 0.44 (FaStrip skips its
+//! bound check where the strip theory provably stays below μp₀: the profile bench's
+//! MKP-Yaw + FaStrip 0.46 → 0.51 simulated s per CPU s).
 //!
 //! History (Model-III, default contact): 0.62 in session 2 (Δt = 5e-5 s, rail modes to
 //! 3 kHz, 100 Hz rail-velocity filter), 1.4 in session 4 (Δt = 1e-4 s with the implicit
