@@ -43,11 +43,11 @@
 //! Session 8 (the creepage's kinematic terms, quiet machine, one run each): Hertz + FASTSIM
 //! Model-I 1.42, Model-II 0.91, Model-III 0.90; MKP-Yaw + FaStrip Model-III 0.40.
 //! Session 9 (quiet machine, one run each): Hertz + FASTSIM Model-I 1.28, Model-II 0.87,
-//! Model-III 0.84 — the two-point contact's flange-root contacts on the class-5 track are
-//! contacts of their own, with large slip and so many sub-grid steps (on a smooth track the
-//! profile bench is unchanged, 1.13) —; MKP-Yaw + FaStrip Model-III 0.44 (FaStrip skips its
+//! Model-III 0.84 (the two-point contact's flange-root contacts on the class-5 track are
+//! contacts of their own, with large slip and so many sub-grid steps; on a smooth track the
+//! profile bench is unchanged, 1.13); MKP-Yaw + FaStrip Model-III 0.44 (FaStrip skips its
 //! bound check where the strip theory provably stays below μp₀: the profile bench's
-//! MKP-Yaw + FaStrip 0.46 → 0.51 simulated s per CPU s).
+//! MKP-Yaw + FaStrip 0.46 → 0.51 simulated s per CPU s, quiet machine).
 //!
 //! History (Model-III, default contact): 0.62 in session 2 (Δt = 5e-5 s, rail modes to
 //! 3 kHz, 100 Hz rail-velocity filter), 1.4 in session 4 (Δt = 1e-4 s with the implicit
@@ -92,7 +92,7 @@
 //! along x and along the contact tangent (lateral bending, vertical bending through sin γ
 //! and torsion through its lever). All active contacts are solved together: with the rail's
 //! cross terms neglected the four wheels' cycles locked in phase below 60 km/h; the wheel's
-//! terms couple a wheelset's two contacts. The share is `θ = k/(1 + k)`, `k = c_a c W_ii`
+//! terms couple a wheelset's contacts (two, or up to four with second contact points). The share is `θ = k/(1 + k)`, `k = c_a c W_ii`
 //! the contact's stiffness ratio: the modal rail head (k ≈ 25 at 1e-4 s) follows the wheel
 //! within a step and the force must respond to the relative increment; a heavy rail body
 //! does not, and the wheel's creep damping is then better left to the explicit update
@@ -114,10 +114,10 @@
 //! the smooth track 15 % off a 6.25e-6 s reference (now 1.5 %, test
 //! `lumped_track_wear_iteration_converges_at_the_default_step`); the flat case on the
 //! class-5 track (Model-III) 102 % off in orders 16–25 (44 % in session 7, 46.5 % with
-//! session 8's kinematic radius term, carried by single-point flange-root approaches; 14 %
-//! with session 9's two-point contact, [`coupled::PassOptions::two_point_contact`],
-//! physics.md "Time step and convergence"). Each contact point of a wheel has its own
-//! link: a second (flange-root) point joins the solve of its rail and wheelset. It replaces the former
+//! session 8's kinematic radius term, carried by single-point flange-root approaches;
+//! 17.5 % with session 9's two-point contact, [`coupled::PassOptions::two_point_contact`],
+//! and roll fix, against 39.3 % single-point in the same build, physics.md "Time step and
+//! convergence"; each contact point of a wheel has its own link). The correction replaces the former
 //! 100 Hz low-pass of the rail's velocity in the creepage
 //! (`PassOptions::rail_lateral_velocity_filter_hz`, still available, which switches the
 //! correction off), whose attenuation (gain 0.61 at 130 Hz) moved the fastest-growing order

@@ -286,11 +286,11 @@ pub struct ContactSection {
     /// Two-point contact with Hertz (default true): where the wheel/rail gap has a second
     /// local minimum (a flange root or a second tread point, found by the geometry table
     /// within 2 mm of the lowest) and it is compressed too, it is a contact of its own
-    /// (Hertz patch, creepages, FASTSIM, creep damping), the forces summed on the wheel and
-    /// the rail; Eq. 11's depth is the larger of the two points' within the tread band.
-    /// With false the contact is the lowest point alone and jumps where the second minimum
-    /// becomes the lower (as before December 2026). No effect with the KP models, whose
-    /// patches cover the whole gap.
+    /// (Hertz patch, creepages, the tangential model, creep damping), the forces summed on
+    /// the wheel and the rail; Eq. 11's depth is the larger of the two points' within the
+    /// tread band. With false the contact is the lowest point alone and jumps where the
+    /// second minimum becomes the lower (as before session 9, 22 December 2026). No effect
+    /// with the KP models, whose patches cover the whole gap.
     pub two_point_contact: bool,
 }
 

@@ -269,7 +269,8 @@ fn flexible_wheelset_growth_rate_of_orders_16_to_25() {
 /// x: +2.4e-2, −7.1e-3, +7.6e-2; before session 7's implicit creep correction with the
 /// wheel's increment: +2.0e-2, −1.1e-2, +7.7e-2). Asserted: Model-III's is positive and
 /// above Model-II's by at least 1e-2 (measured 3.1e-2). On the class-5 track of the Figure 13 runs
-/// the irregularity-driven growth is larger than this difference (seed-figures.md).
+/// the irregularity drives growth in both models as well; with two-point contact (session 9)
+/// Model-III stands 1.3 dB above Model-II there at iteration 10 (seed-figures.md).
 #[test]
 fn wheelset_flexibility_grows_orders_18_to_21_with_flexible_rails() {
     let g2 = growth_ratio("paper-flat-model-ii", 70.0);
