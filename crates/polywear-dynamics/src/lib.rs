@@ -116,8 +116,9 @@
 //! class-5 track (Model-III) 102 % off in orders 16–25 (44 % in session 7, 46.5 % with
 //! session 8's kinematic radius term, carried by single-point flange-root approaches;
 //! 17.5 % with session 9's two-point contact, [`coupled::PassOptions::two_point_contact`],
-//! and roll fix, against 39.3 % single-point in the same build, physics.md "Time step and
-//! convergence"; each contact point of a wheel has its own link). The correction replaces the former
+//! and roll fix, against 39.3 % single-point in the same build on that track sample, but
+//! 11–46 % against 17–48 % over six samples: the rough track's own sensitivity, physics.md
+//! "Time step and convergence"; each contact point of a wheel has its own link). The correction replaces the former
 //! 100 Hz low-pass of the rail's velocity in the creepage
 //! (`PassOptions::rail_lateral_velocity_filter_hz`, still available, which switches the
 //! correction off), whose attenuation (gain 0.61 at 130 Hz) moved the fastest-growing order
