@@ -3586,4 +3586,53 @@ mod tests {
             assert!(worst_one > 0.1, "single-point at roll {roll}: {worst_one}");
         }
     }
+
+    /// The creep links' histories follow their physical contact points: when the lower point
+    /// changes (the point now looked up as the primary lies where the second link's point
+    /// was), the two slots' rail and wheel accelerations and Hertz caches are exchanged;
+    /// when the points stay where they were, nothing moves; when only the former second
+    /// point is left in contact, its history moves to the primary slot. Exact (copies).
+    #[test]
+    fn creep_link_histories_follow_their_contact_points() {
+        let mut sys = profile_rigid_track_system(true, 241);
+        let n_wheels = 2 * sys.vehicle.wheelsets.len();
+        let (wi, s) = (0, n_wheels);
+        let point = |y: f64| ContactPoint {
+            wheel_lateral_offset_m: y,
+            ..sys.geometry.lookup(0.0, 0.0, Side::Left)
+        };
+        let (tread, flange) = (point(-2e-3), point(-27e-3));
+        let set = |sys: &mut CoupledSystem, active_second: bool| {
+            sys.creep_links[wi] = CreepLink::idle(wi, 0, 0.0, [0.0, -2e-3, 0.0]);
+            sys.creep_links[wi].active = true;
+            sys.creep_links[s] = CreepLink::idle(wi, 0, 0.0, [0.0, -27e-3, 0.0]);
+            sys.creep_links[s].active = active_second;
+            sys.creep_prev_acc[wi] = [1.0; 4];
+            sys.creep_prev_acc[s] = [2.0; 4];
+            sys.creep_prev_wheel_acc[wi] = [1.0; 3];
+            sys.creep_prev_wheel_acc[s] = [2.0; 3];
+            sys.hertz_cache[wi] = (1.0, 1.0, 1.0, 1.0);
+            sys.hertz_cache[s] = (2.0, 2.0, 2.0, 2.0);
+        };
+        // the points stay: tread lower, flange root second
+        set(&mut sys, true);
+        sys.follow_contact_points(wi, n_wheels, tread, Some(flange));
+        assert_eq!(sys.creep_prev_wheel_acc[wi], [1.0; 3]);
+        assert_eq!(sys.creep_prev_acc[s], [2.0; 4]);
+        // the lower point changes: the flange root is now the primary
+        set(&mut sys, true);
+        sys.follow_contact_points(wi, n_wheels, flange, Some(tread));
+        assert_eq!(sys.creep_prev_wheel_acc[wi], [2.0; 3]);
+        assert_eq!(sys.creep_prev_wheel_acc[s], [1.0; 3]);
+        assert_eq!(sys.creep_prev_acc[wi], [2.0; 4]);
+        assert_eq!(sys.hertz_cache[wi].0, 2.0);
+        // only the former second point is left in contact
+        set(&mut sys, true);
+        sys.follow_contact_points(wi, n_wheels, flange, None);
+        assert_eq!(sys.creep_prev_wheel_acc[wi], [2.0; 3]);
+        // ... but not when that slot was idle (its history is not a contact's)
+        set(&mut sys, false);
+        sys.follow_contact_points(wi, n_wheels, flange, None);
+        assert_eq!(sys.creep_prev_wheel_acc[wi], [1.0; 3]);
+    }
 }
