@@ -941,18 +941,20 @@ impl ContactGeometryTable {
     /// surrounding nodes have one, otherwise taken from the nearest node. No allocation.
     #[inline]
     pub fn lookup(&self, lateral_shift_m: f64, roll_rad: f64, side: Side) -> ContactPointGeometry {
-        let c = self.cell_of(lateral_shift_m, roll_rad, side);
+        self.lookup_in(&self.cell_of(lateral_shift_m, roll_rad, side))
+    }
+
+    /// [`ContactGeometryTable::lookup`] in a cell already located.
+    #[inline]
+    fn lookup_in(&self, c: &TableCell) -> ContactPointGeometry {
         let [n00, n10, n01, n11] = c.nodes.map(|k| &self.nodes[k]);
         let w = c.weights;
         let lerp = |f: &dyn Fn(&ContactPointGeometry) -> f64| {
             w[0] * f(n00) + w[1] * f(n10) + w[2] * f(n01) + w[3] * f(n11)
         };
-        let mix = |a: &ContactPoint, b: &ContactPoint, c: &ContactPoint, d: &ContactPoint| {
-            mix_points(&w, [a, b, c, d])
-        };
-        let primary = mix(&n00.primary, &n10.primary, &n01.primary, &n11.primary);
+        let primary = mix_points(&w, [&n00.primary, &n10.primary, &n01.primary, &n11.primary]);
         let second = match (n00.second, n10.second, n01.second, n11.second) {
-            (Some(a), Some(b), Some(c), Some(d)) => Some(mix(&a, &b, &c, &d)),
+            (Some(a), Some(b), Some(c), Some(d)) => Some(mix_points(&w, [&a, &b, &c, &d])),
             _ => self.nodes[c.nearest].second,
         };
         ContactPointGeometry {
@@ -992,7 +994,7 @@ impl ContactGeometryTable {
         // the reference kinds: the first node with both points
         let Some((ref_a, ref_b)) = nodes.iter().find_map(|n| n.second.map(|q| (n.primary, q)))
         else {
-            return self.lookup(lateral_shift_m, roll_rad, side);
+            return self.lookup_in(&c);
         };
         let far = self.pair.setup.second_point_max_gap_m;
         let near_a = |p: &ContactPoint| {
