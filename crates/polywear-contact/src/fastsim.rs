@@ -330,10 +330,14 @@ impl SubMarch {
         if !(span > 0.0 && c > 0.0) {
             return u0;
         }
+        // a whole element (span = dx) has exactly `n` sub-steps: span·n/dx is an integer in
+        // exact arithmetic there, and a bare ceil() let its round-off choose n or n + 1 (the
+        // forces then moved by up to 3e-3 of a strip's between two solves of the same patch,
+        // one from a fresh grid build and one rescaled from the cached build)
         let n = if graded {
             self.n.max(2)
         } else {
-            ((span * self.inv_dx_n).ceil() as usize).clamp(2, self.n.max(2))
+            ((span * self.inv_dx_n - 1e-9).ceil() as usize).clamp(2, self.n.max(2))
         };
         let (h_u, inv_h_u) = (span / n as f64, n as f64 / span);
         let [l1, l2] = self.l;

@@ -43,7 +43,15 @@ impl StripPatch {
         let dy = 2.0 * b_m / n as f64;
         let p0 = 3.0 * normal_force_n / (2.0 * std::f64::consts::PI * a_m * b_m);
         for j in 0..n {
-            let y = -b_m + (j as f64 + 0.5) * dy;
+            // mirror-exact positions: strip n−1−j sits at exactly −y_j (a mirrored patch,
+            // the right wheel's of a centred wheelset, then gives the mirrored tractions)
+            let y = if 2 * j + 1 < n {
+                -b_m + (j as f64 + 0.5) * dy
+            } else if 2 * j + 1 == n {
+                0.0
+            } else {
+                b_m - ((n - 1 - j) as f64 + 0.5) * dy
+            };
             let s = (1.0 - (y / b_m).powi(2)).max(0.0).sqrt();
             self.strips.push(Strip {
                 y_m: y,

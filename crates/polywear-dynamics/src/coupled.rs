@@ -1435,36 +1435,47 @@ impl CoupledSystem {
                         // every KP patch: tangential solve, forces summed; wear depth per pass
                         // the largest of the patches' (Eq. 11 is a max over strips), wear
                         // numbers summed
+                        // the patches' lateral coordinate is the gap samples' s, positive
+                        // towards the field side: +t on the left wheel, −t on the right. The
+                        // right wheel's patch is therefore solved with the creepages of its
+                        // mirror image (η, φ → −η, −φ) and its lateral force and spin moment
+                        // are turned back (before session 10 the right patch was solved
+                        // reflected: 28 % less longitudinal force than the left at the same
+                        // creepage on a centred wheelset)
+                        let kp_input = TangentialInput {
+                            creepage: [xi, sg * eta, sg * phi],
+                            ..input
+                        };
                         for patch in self.kp.patches() {
                             if patch.normal_force_n <= 0.0 {
                                 continue;
                             }
                             let (res, fields) = match self.options.tangential_model {
                                 TangentialModel::Fastsim => {
-                                    (self.fastsim.solve(patch, &input), self.fastsim.fields())
+                                    (self.fastsim.solve(patch, &kp_input), self.fastsim.fields())
                                 }
                                 TangentialModel::Fastrip => {
-                                    (self.fastrip.solve(patch, &input), self.fastrip.fields())
+                                    (self.fastrip.solve(patch, &kp_input), self.fastrip.fields())
                                 }
                             };
                             let res = res.map_err(|e| {
                                 StepError::Model(format!("wheel {}{}: {e}", w + 1, side.letter()))
                             })?;
                             fx += res.fx_n;
-                            fy += res.fy_n;
-                            mz += res.mz_nm;
+                            fy += sg * res.fy_n;
+                            mz += sg * res.mz_nm;
                             let l = linear_creep(
                                 self.material.shear_modulus_pa,
                                 patch.equivalent_a_m,
                                 patch.equivalent_b_m,
                                 &res.kalker,
-                                [xi, eta, phi],
+                                kp_input.creepage,
                             );
                             (0..3).for_each(|j| lin[j] += l[j]);
                             if self.compute_wear {
                                 let (d, wn) = band_wear(
                                     fields,
-                                    [xi, eta, phi],
+                                    kp_input.creepage,
                                     &self.options,
                                     &mut self.strip_depth_m,
                                     cp.wheel_lateral_offset_m,
@@ -3463,6 +3474,60 @@ mod tests {
             },
         )
         .unwrap()
+    }
+
+    /// A centred wheelset on S1002-D1250 / CHN60 is its own mirror image: with the same
+    /// longitudinal creepage on both wheels (−1.8e-4: the wheelset's forward velocity, −3.9e-4
+    /// of the speed, less the tread's larger rolling radius) and the spin of the contact angle, the right wheel's normal and longitudinal
+    /// forces equal the left's and its lateral force is the left's mirrored, for every normal
+    /// model. The KP patches' lateral coordinate points to the field side on both wheels, so
+    /// the right one is solved as its mirror image (before the fix: 7590 against 5463 N of
+    /// longitudinal force with KP + FASTSIM). Both wheels run the same arithmetic on the same
+    /// patch, so the tolerance is round-off (1e-9 relative).
+    #[test]
+    fn a_centred_wheelset_has_mirror_symmetric_contact_forces_with_every_normal_model() {
+        for nm in [
+            NormalModel::Hertz,
+            NormalModel::KikPiotrowski,
+            NormalModel::MkpYaw,
+        ] {
+            for tm in [TangentialModel::Fastsim, TangentialModel::Fastrip] {
+                let mut sys = profile_rigid_track_system(true, 241);
+                sys.options.normal_model = nm;
+                sys.options.tangential_model = tm;
+                let n = sys.n_vehicle();
+                let d = sys.vehicle.wheelsets[0].rigid_dof;
+                let mut xv = vec![0.0; n];
+                xv[d + 2] = sys.geometry.lookup(0.0, 0.0, Side::Left).drop_m - 100e-6;
+                let mut vv = vec![0.0; n];
+                vv[d] = -3.9e-4 * sys.speed_m_s;
+                let cr = sys.creepages_at_state(&xv, &vv).unwrap();
+                let (l, r) = (sys.contacts[0], sys.contacts[1]);
+                let close = |a: f64, b: f64, what: &str| {
+                    assert!(
+                        (a - b).abs() <= 1e-9 * a.abs().max(b.abs()).max(1.0),
+                        "{nm:?} + {tm:?}: {what} left {a} right {b}"
+                    )
+                };
+                assert!(
+                    l.normal_n > 1e5 && cr[0][0] < -1e-4,
+                    "{nm:?}: N {} xi {}",
+                    l.normal_n,
+                    cr[0][0]
+                );
+                close(l.normal_n, r.normal_n, "normal force");
+                close(l.force_track[0], r.force_track[0], "longitudinal force");
+                close(
+                    l.force_track[1],
+                    -r.force_track[1],
+                    "lateral force (mirrored)",
+                );
+                close(l.force_track[2], r.force_track[2], "vertical force");
+                close(cr[0][0], cr[1][0], "longitudinal creepage");
+                close(cr[0][2], -cr[1][2], "spin (mirrored)");
+                assert!(l.force_track[0].abs() > 1e3, "{nm:?}: {}", l.force_track[0]);
+            }
+        }
     }
 
     /// The contact record of the left wheel of wheelset 1 at lateral shift `y_m` and roll
