@@ -455,6 +455,11 @@ impl ElementFields {
         }
         self.build_full(patch, opts);
         self.store_cache(patch, key, a_eq, b_eq, p0_eq);
+        // the grid as the cached path gives it (x/a·a is not always x): a solve's bits then
+        // do not depend on whether its patch was the first of its shape
+        if self.cache.key.is_some() {
+            self.rescale_from_cache(patch, a_eq, b_eq, p0_eq);
+        }
     }
 
     fn cache_matches(

@@ -1252,19 +1252,42 @@ impl CoupledSystem {
             // as well (as before) gave a kinematically following wheelset (ẏ = V y', ψ = y')
             // a spurious lateral creepage −y' (≈ 1e-3 rms on FRA class 5).
             let mut irr_rate_z = [0.0; 2];
+            let mut irr_slope_y = [0.0; 2];
             for side in Side::BOTH {
                 let i = side.index();
                 rp[i] = self.track.rail_point(xt, vt, 2 * w + i, side, x_w);
                 irr[i] = self.irregularity.at(side, x_w);
                 let h = 1e-3;
-                let (zp, _) = self.irregularity.at(side, x_w + h);
-                let (zm, _) = self.irregularity.at(side, x_w - h);
+                let (zp, yp) = self.irregularity.at(side, x_w + h);
+                let (zm, ym) = self.irregularity.at(side, x_w - h);
                 irr_rate_z[i] = v_nom * (zp - zm) / (2.0 * h);
+                irr_slope_y[i] = (yp - ym) / (2.0 * h);
             }
-            let y_track = 0.5 * (rp[0].y_m + irr[0].1 + rp[1].y_m + irr[1].1);
-            let roll_track = ((rp[0].z_m + irr[0].0) - (rp[1].z_m + irr[1].0)) / (2.0 * b);
-            let shift = xv[d + 1] - y_track;
-            let roll_rel = xv[d + 3] - roll_track;
+            // Each wheel against its own rail (the table's two sides are independent), in
+            // the rail's frame: the rail's rotation θ (its own roll about its torsion axis h
+            // below the contact, and the track plane's tilt by the cross-level
+            // irregularity, about the rails' top) turned back. The rail head's lateral
+            // position at the contact height is y − hθ (as in its velocity below; plus the
+            // irregularity's alignment ± half the gauge), the wheelset's relative roll
+            // φ_w − θ, and its centre, r₀ above the rail top, is r₀θ further over in that
+            // frame: the table rolls the wheelset about its centre, which moves its contact
+            // by r₀ per radian, and a rail's rotation does not (without that term a rail's
+            // roll of 1 mrad would have moved the contact like a 0.6 mm shift, and the loop
+            // rolled a rail over within 8 ms). The contact frame is the table's turned by θ.
+            // Before session 10 both wheels took the mean of the two rails (the gauge
+            // irregularity and one rail's own lateral deflection never reached the
+            // geometry), the rails' vertical difference as a roll, no rail roll and no
+            // rotation of the frame.
+            let tilt_irr = (irr[0].0 - irr[1].0) / (2.0 * b);
+            let rail_roll = [rp[0].roll_rad + tilt_irr, rp[1].roll_rad + tilt_irr];
+            let rail_head_y = [
+                rp[0].y_m - h_rail * rp[0].roll_rad + irr[0].1,
+                rp[1].y_m - h_rail * rp[1].roll_rad + irr[1].1,
+            ];
+            let shifts = [0, 1].map(|i| xv[d + 1] - rail_head_y[i] + r0 * rail_roll[i]);
+            let rolls_rel = rail_roll.map(|r| xv[d + 3] - r);
+            // the wheelset against the track centre (the `lateral_shift` channel)
+            let shift = xv[d + 1] - 0.5 * (rail_head_y[0] + rail_head_y[1]);
             let yaw = xv[d + 5];
             let beta = xv[d + 4];
             let beta_dot = vv[d + 4];
@@ -1274,6 +1297,7 @@ impl CoupledSystem {
                 let i = side.index();
                 let sg = side.sign();
                 let wi = 2 * w + i;
+                let (shift_i, roll_rel) = (shifts[i], rolls_rel[i]);
                 // the primary contact point and, on the Hertz path with two-point contact,
                 // a second one (flange root or a second tread point) where the gap has a
                 // second minimum: each is a contact of its own (its normal force from its
@@ -1281,9 +1305,9 @@ impl CoupledSystem {
                 // wheel and on the rail. The KP patches cover the whole gap instead.
                 let (primary, second) = match self.options.normal_model {
                     NormalModel::Hertz if self.options.two_point_contact => {
-                        self.geometry.lookup_with_second(shift, roll_rel, side)
+                        self.geometry.lookup_with_second(shift_i, roll_rel, side)
                     }
-                    _ => (self.geometry.lookup(shift, roll_rel, side), None),
+                    _ => (self.geometry.lookup(shift_i, roll_rel, side), None),
                 };
                 // the creep links' step-to-step history (the implicit correction's a_{n−1})
                 // follows the physical point: where the lower point changes (tread ↔ flange
@@ -1356,9 +1380,16 @@ impl CoupledSystem {
                     // point 25 mm off the tape circle). The flexible rotations at the offset
                     // are not in the table and stay.
                     let u_z = u[2] - xv[d + 3] * offset[1];
+                    // The rail's rotation θ enters through the table (the relative roll) and
+                    // the frame (below); its lift at the wheel's reference point, (y_ref −
+                    // y_axis)·θ, is left out: the tape circle lies within a few mm of the
+                    // rail's axis (µm at mrad). It is not y_c·θ: the table's drop is that of
+                    // the wheel's reference point, so the rail is taken there as well.
                     let delta_v = cp.drop_m - (u_z - z_rail) + dr;
-                    let (sgam, cgam) = cp.contact_angle_rad.sin_cos();
-                    let delta_n = delta_v * cgam;
+                    let delta_n = delta_v * cp.contact_angle_rad.cos();
+                    // the contact frame in the track's axes: the table's angle is the rail's,
+                    // the rail turned by θ about x gives γ + σθ
+                    let (sgam, cgam) = (cp.contact_angle_rad + sg * rail_roll[i]).sin_cos();
                     if k == 1 && !(delta_n > 0.0) {
                         // the second point is not in contact
                         self.creep_links[li] = CreepLink::idle(wi, i, x_w, offset);
@@ -1375,12 +1406,14 @@ impl CoupledSystem {
                     let gap = match self.options.normal_model {
                         NormalModel::Hertz => None,
                         _ if delta_n > 0.0 && k == 0 => {
-                            self.geometry.gap_samples(shift, roll_rel, side)
+                            self.geometry.gap_samples(shift_i, roll_rel, side)
                         }
                         _ => None,
                     };
                     let kp_yaw = match self.options.normal_model {
-                        NormalModel::MkpYaw => sg * yaw,
+                        // the angle of attack: the yaw against the rail's own direction
+                        // (its alignment and lateral bending), not the absolute yaw
+                        NormalModel::MkpYaw => sg * (yaw - (rp[i].slope_y + irr_slope_y[i])),
                         _ => 0.0,
                     };
                     let normal = if let Some(g) = gap {
@@ -1415,7 +1448,10 @@ impl CoupledSystem {
                     // spin: (ω_wheel − ω_rail)·n, n = (0, −σ sin γ, cos γ); the rail's roll rate
                     // is about x and has no normal component
                     let om_y = omega + beta_dot + flex_v[4];
-                    let om_z = vv[d + 5] + flex_v[5];
+                    // the nominal spin about the rolled axle, ω (0, 1, φ_w), has ω φ_w about z:
+                    // with the frame turned by the rail's rotation a wheelset rolled with its
+                    // rails keeps its spin (before session 10 both were left out)
+                    let om_z = vv[d + 5] + omega * xv[d + 3] + flex_v[5];
                     let phi = (-sg * sgam * om_y + cgam * om_z) / v_nom;
                     let mut fx = 0.0;
                     let mut fy = 0.0;
@@ -1627,9 +1663,18 @@ impl CoupledSystem {
         );
         let p = primary.wheel_lateral_offset_m;
         let swap = match second {
-            Some(q) => {
+            // both points were in contact: keep each history with the nearer point
+            Some(q) if self.creep_links[s].active => {
                 let q = q.wheel_lateral_offset_m;
                 (p - prev1).abs() + (q - prev0).abs() < (p - prev0).abs() + (q - prev1).abs()
+            }
+            // a second point appears: the former primary's history goes with whichever of
+            // the two is nearer to it (the idle link's own offset is from whenever it was
+            // last in contact, possibly an earlier pass, and must not decide: a resumed run
+            // then drifted from an uninterrupted one)
+            Some(q) => {
+                let q = q.wheel_lateral_offset_m;
+                (q - prev0).abs() < (p - prev0).abs()
             }
             None => self.creep_links[s].active && (p - prev1).abs() < (p - prev0).abs(),
         };
@@ -1979,6 +2024,7 @@ impl CoupledSystem {
         self.creep_prev_wheel_acc
             .iter_mut()
             .for_each(|a| *a = [0.0; 3]);
+        self.creep_links.iter_mut().for_each(|l| l.active = false);
         // Fresh contact solvers too: their element layouts are cached and rescaled from the
         // last patch built, so a reused solver gives results that differ in the last bits
         // from a fresh one (a resumed run, which builds a new system, then drifted from an
@@ -2029,6 +2075,9 @@ impl CoupledSystem {
             let x_w = self.x0_m + self.vehicle.wheelsets[w].x_m;
             let mut zr = [0.0; 2];
             let mut yr = [0.0; 2];
+            let mut roll_r = [0.0; 2];
+            let h_rail = opt.rail_contact_height_m;
+            let mut tilt = 0.0;
             for s in Side::BOTH {
                 let i = s.index();
                 let rp = self
@@ -2036,12 +2085,20 @@ impl CoupledSystem {
                     .rail_point(&x0[nv..], &v0[nv..], 2 * w + i, s, x_w);
                 let (zi, yi) = self.irregularity.at(s, x_w);
                 zr[i] = rp.z_m + zi;
-                yr[i] = rp.y_m + yi;
+                // the rail head as the contact sees it (see `contact_forces`)
+                yr[i] = rp.y_m - h_rail * rp.roll_rad + yi;
+                roll_r[i] = rp.roll_rad;
+                tilt += s.sign() * zi / (2.0 * b);
             }
-            x0[d + 1] += 0.5 * (yr[0] + yr[1]);
+            let r0 = self.vehicle.wheelsets[w].rolling_radius_m;
+            x0[d + 1] += 0.5 * (yr[0] + yr[1]) - r0 * (tilt + 0.5 * (roll_r[0] + roll_r[1]));
             x0[d + 3] += (zr[0] - zr[1]) / (2.0 * b);
-            let mut lower = 0.0;
+            // each wheel to the static compression on its own rail: the table's drop at its
+            // own shift and relative roll (a gauge change moves the two contacts apart), the
+            // wheelset lowered by the mean and rolled by the difference
+            let mut target = [0.0; 2];
             for s in Side::BOTH {
+                let i = s.index();
                 let (u, _) = self.vehicle.point_kinematics(
                     &x0[..nv],
                     &v0[..nv],
@@ -2049,13 +2106,17 @@ impl CoupledSystem {
                     WheelsetPoint::wheel(s),
                     [0.0; 3],
                 );
-                let cp = self.geometry.lookup(0.0, 0.0, s);
-                let l = guess.wheel_loads_n[w][s.index()].max(1.0);
+                let theta = roll_r[i] + tilt;
+                let cp = self
+                    .geometry
+                    .lookup(x0[d + 1] - yr[i] + r0 * theta, x0[d + 3] - theta, s);
+                let l = guess.wheel_loads_n[w][i].max(1.0);
                 let d0 =
                     (l / cp.hertz_constant_n_per_m1_5).powf(2.0 / 3.0) / cp.contact_angle_rad.cos();
-                lower += 0.5 * ((zr[s.index()] - d0) - u[2]);
+                target[i] = (zr[i] + cp.drop_m - d0) - u[2];
             }
-            x0[d + 2] += lower;
+            x0[d + 2] += 0.5 * (target[0] + target[1]);
+            x0[d + 3] += (target[0] - target[1]) / (2.0 * b);
         }
         let mut integ = ZhaiIntegrator::new(n, opt.time_step_s)?;
         integ.set_highest_frequency_hz(f_max);
@@ -3326,8 +3387,12 @@ mod tests {
         // the strip theory's slip zone, which at these small creepages (width 2d ∝ creepage,
         // against FASTSIM's O(creepage²)) holds all of them: it is FASTSIM's wear under the
         // pressure bound instead of the parabolic one, so the two tangential models' wear
-        // agree within 15 % on the same normal model (measured: 4.4 % on the Hertz patch,
-        // 7.3 % with KP, 7.0 % with MKP-Yaw; tolerance about twice the largest).
+        // agree within 15 % on the same normal model (measured: 4.9 % on the Hertz patch,
+        // 7.1 % with KP, 5.3 % with MKP-Yaw; tolerance about twice the largest). The table
+        // has the default lateral resolution: the KP patch is built on the gap of the
+        // nearest table node, and on a 61-node table (0.5 mm apart) a 70 µm move of the
+        // contact (session 10: each wheel against its own, deflected rail) switched nodes
+        // and moved KP + FaStrip's wear by 17 %.
         use polywear_contact::geometry::{ContactGeometryTable, WheelsetSetup};
         use polywear_contact::profile::Profile;
         let table = ContactGeometryTable::build(
@@ -3335,7 +3400,7 @@ mod tests {
             &Profile::builtin("60E1").unwrap(),
             &WheelsetSetup {
                 nominal_radius_m: 0.625,
-                lateral_steps: 61,
+                lateral_steps: 241,
                 roll_steps: 5,
                 ..WheelsetSetup::default()
             },
@@ -3450,6 +3515,24 @@ mod tests {
     /// geometry (cant 1/40, the table's lateral nodes `lateral_steps` over ±12 mm), smooth
     /// track, two-point contact as asked.
     fn profile_rigid_track_system(two_point_contact: bool, lateral_steps: usize) -> CoupledSystem {
+        profile_rigid_track_system_on(two_point_contact, lateral_steps, Box::new(SmoothTrack))
+    }
+
+    /// A constant offset of each rail, `(vertical, lateral)` by side index, as irregularity.
+    struct RailOffsets([(f64, f64); 2]);
+
+    impl RailIrregularity for RailOffsets {
+        fn at(&self, side: Side, _x_m: f64) -> (f64, f64) {
+            self.0[side.index()]
+        }
+    }
+
+    /// [`profile_rigid_track_system`] on a given irregularity.
+    fn profile_rigid_track_system_on(
+        two_point_contact: bool,
+        lateral_steps: usize,
+        irregularity: Box<dyn RailIrregularity>,
+    ) -> CoupledSystem {
         use polywear_contact::geometry::{ContactGeometryTable, WheelsetSetup};
         use polywear_contact::profile::Profile;
         let table = ContactGeometryTable::build(
@@ -3467,7 +3550,7 @@ mod tests {
             rigid_vehicle(),
             Box::new(RigidTrack),
             Box::new(ProfileContact::new(table, 2.06e11, 0.28).unwrap()),
-            Box::new(SmoothTrack),
+            irregularity,
             PassOptions {
                 two_point_contact,
                 ..PassOptions::default()
@@ -3528,6 +3611,134 @@ mod tests {
                 assert!(l.force_track[0].abs() > 1e3, "{nm:?}: {}", l.force_track[0]);
             }
         }
+    }
+
+    /// Each wheel meets its own rail: on a gauge widened by 3 mm (each rail 1.5 mm outward)
+    /// a centred wheelset's left wheel has the contact of a wheelset shifted 1.5 mm to the
+    /// right on the nominal gauge, its right wheel that of one shifted 1.5 mm to the left
+    /// (same lookup: round-off, 1e-9). Before session 10 both wheels took the rails' mean
+    /// position, and a gauge change did not reach the contact.
+    #[test]
+    fn a_gauge_change_moves_each_wheels_contact_with_its_own_rail() {
+        let half = 1.5e-3;
+        let mut wide = profile_rigid_track_system_on(
+            true,
+            241,
+            Box::new(RailOffsets([(0.0, half), (0.0, -half)])),
+        );
+        let mut nominal = profile_rigid_track_system(true, 241);
+        let n = wide.n_vehicle();
+        let d = wide.vehicle.wheelsets[0].rigid_dof;
+        let drop = |y: f64, side: Side| nominal.geometry.lookup(y, 0.0, side).drop_m;
+        let z = drop(-half, Side::Left).min(drop(half, Side::Right)) - 80e-6;
+        let state = |y: f64| {
+            let mut xv = vec![0.0; n];
+            xv[d + 1] = y;
+            xv[d + 2] = z;
+            xv
+        };
+        let zero = vec![0.0; n];
+        wide.creepages_at_state(&state(0.0), &zero).unwrap();
+        let (wl, wr) = (wide.contacts[0], wide.contacts[1]);
+        nominal.creepages_at_state(&state(-half), &zero).unwrap();
+        let nl = nominal.contacts[0];
+        nominal.creepages_at_state(&state(half), &zero).unwrap();
+        let nr = nominal.contacts[1];
+        for (w, c, side) in [(wl, nl, "left"), (wr, nr, "right")] {
+            assert!(w.normal_n > 1e4, "{side}: {}", w.normal_n);
+            let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * a.abs().max(b.abs()).max(1e-3);
+            assert!(
+                close(w.normal_n, c.normal_n),
+                "{side}: N {} against {}",
+                w.normal_n,
+                c.normal_n
+            );
+            assert!(
+                close(w.contact_angle_rad, c.contact_angle_rad),
+                "{side}: angle"
+            );
+            assert!(close(w.contact_y_m, c.contact_y_m), "{side}: contact y");
+            for j in 0..3 {
+                assert!(
+                    close(w.force_track[j], c.force_track[j]),
+                    "{side}: force {j}"
+                );
+            }
+        }
+        // both wheels sit 1.5 mm towards the track centre on their rails (mirror images), and
+        // not where the centred wheelset on the nominal gauge has them
+        assert!((wl.normal_n - wr.normal_n).abs() < 1e-6 * wl.normal_n);
+        nominal.creepages_at_state(&state(0.0), &zero).unwrap();
+        let centred = nominal.contacts[0];
+        assert!(
+            (wl.normal_n - centred.normal_n).abs() > 1e3,
+            "{} {}",
+            wl.normal_n,
+            centred.normal_n
+        );
+    }
+
+    /// A wheelset rolled with its rails (the cross-level irregularity tilts the track plane by
+    /// θ = 3 mrad, the wheelset rolls with it) is the level case turned by θ: the same normal
+    /// force and spin, the force vector turned about x. Before session 10 the contact frame
+    /// was not turned (the lateral component of the tilted normal force, ≈ 2Nθ per wheelset,
+    /// was missing) and the spin lacked the nominal spin's ω φ about z. Tolerance 1e-4 of the
+    /// force: the tilted case agrees to first order in θ (θ² ≈ 1e-5).
+    #[test]
+    fn a_wheelset_rolled_with_its_rails_has_the_level_contact_turned_with_them() {
+        let theta: f64 = 3e-3;
+        let mut level = profile_rigid_track_system(true, 241);
+        let b = level.vehicle.wheelsets[0].rolling_semi_distance_m;
+        let mut tilted = profile_rigid_track_system_on(
+            true,
+            241,
+            Box::new(RailOffsets([(b * theta, 0.0), (-b * theta, 0.0)])),
+        );
+        let n = level.n_vehicle();
+        let d = level.vehicle.wheelsets[0].rigid_dof;
+        let z = level.geometry.lookup(0.0, 0.0, Side::Left).drop_m - 100e-6;
+        let zero = vec![0.0; n];
+        let mut xv = vec![0.0; n];
+        xv[d + 2] = z;
+        let cl = level.creepages_at_state(&xv, &zero).unwrap();
+        // the whole system turned by θ about the track's centre line at the rail tops: the
+        // wheelset's centre, r₀ above it, moves over by −r₀θ (the vehicle's kinematics are
+        // linear in the rotations, so its r₀θ²/2 drop is not a state of the model)
+        let r0 = level.vehicle.wheelsets[0].rolling_radius_m;
+        xv[d + 1] = -r0 * theta;
+        xv[d + 3] = theta;
+        let ct = tilted.creepages_at_state(&xv, &zero).unwrap();
+        let (c, s) = (theta.cos(), theta.sin());
+        for i in 0..2 {
+            let (l, t) = (level.contacts[i], tilted.contacts[i]);
+            let f = l.force_track;
+            let turned = [f[0], f[1] * c - f[2] * s, f[1] * s + f[2] * c];
+            let scale = l.normal_n;
+            assert!(
+                (t.normal_n - l.normal_n).abs() < 1e-6 * scale,
+                "wheel {i}: N"
+            );
+            for j in 0..3 {
+                assert!(
+                    (t.force_track[j] - turned[j]).abs() < 1e-4 * scale,
+                    "wheel {i}, force {j}: {} against the turned {}",
+                    t.force_track[j],
+                    turned[j]
+                );
+            }
+            assert!(
+                (ct[i][2] - cl[i][2]).abs() < 1e-4 * cl[i][2].abs(),
+                "wheel {i}: spin"
+            );
+        }
+        // the tilt's lateral force on the wheelset: 2 N θ, downhill (to the right)
+        let fy: f64 = (0..2).map(|i| tilted.contacts[i].force_track[1]).sum();
+        let fy0: f64 = (0..2).map(|i| level.contacts[i].force_track[1]).sum();
+        let expected = -(level.contacts[0].normal_n + level.contacts[1].normal_n) * theta;
+        assert!(
+            (fy - fy0 - expected).abs() < 0.02 * expected.abs(),
+            "{fy} {fy0} {expected}"
+        );
     }
 
     /// The contact record of the left wheel of wheelset 1 at lateral shift `y_m` and roll

@@ -159,13 +159,21 @@ fn mean(s: &[f64]) -> f64 {
 /// At Δt = 1e-4 s, explicit: the lateral creepage locks into a limit cycle at the Nyquist
 /// frequency (amplitude 8.7e-2 over the last 2000 steps before the pass's own check was
 /// added, larger than the creepage itself), which the pass now stops with an error naming
-/// the cycle; implicit: none (measured 1.2e-10, round-off on the smooth track). Asserted:
-/// the explicit pass fails with the Nyquist cause, the implicit one's Nyquist amplitude is
-/// below 5e-8, far below the check's 1e-5 floor.
+/// the cycle, or, since the rail head's own motion reaches the contact geometry, as a
+/// blow-up before the cycle is seen; implicit: none (measured 1.2e-10, 2.7e-11 since session
+/// 10, round-off on the smooth track). Asserted: the explicit pass fails with either cause,
+/// the implicit one's Nyquist amplitude is below 5e-8, far below the check's 1e-5 floor.
 #[test]
 fn explicit_rail_creep_is_unstable_at_1e_4_s_and_the_implicit_correction_is_not() {
     let e = try_pass(1e-4, false, 0.0, 2).expect_err("the explicit loop should be unstable");
-    assert!(e.to_string().contains("Nyquist"), "{e}");
+    // since the rail head's own lateral motion and roll reach the contact geometry (session
+    // 10), the unstable loop also moves the contact point and grows to a blow-up (a
+    // penetration named with its step) before the Nyquist check's windows see a cycle
+    let msg = e.to_string();
+    assert!(
+        msg.contains("Nyquist") || (msg.contains("blow-up at step") && msg.contains("penetration")),
+        "{e}"
+    );
     let (implicit, _) = pass(1e-4, true, 0.0, 2);
     let ni = nyquist_amplitude(&implicit, 2000);
     println!("explicit: {e}\nNyquist amplitude of the lateral creepage, implicit: {ni:.2e}");

@@ -163,7 +163,7 @@ impl InitialWheel {
     /// two-hump levels [`PAPER_FIGURE5_LEVELS_DB`] (20–28 dB re 1 µm rms, peak at order 19,
     /// second hump at 23), amplitude `A = √2·10^(L/20)` µm (14–36 µm), and phases on the golden
     /// angle, `φ_n = n · 137.507764° (mod 360)`, so that the harmonics do not add up coherently
-    /// (peak-to-peak ≈ 0.2 mm, the order of the "severe" polygons the seed cites).
+    /// (peak-to-peak 0.35 mm, rms 46.7 µm: the order of the "severe" polygons the seed cites).
     pub fn paper_figure5() -> Self {
         let harmonics = PAPER_FIGURE5_LEVELS_DB
             .iter()

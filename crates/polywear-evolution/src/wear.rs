@@ -12,7 +12,11 @@ use crate::coherence::RevolutionSamples;
 /// backwards); the patch's per-pass depth `W` (Eq. 11: the along-track integral of the local
 /// wear, maximised over the lateral strips, m) is added to every bin the segment overlaps,
 /// weighted by the exact overlap over the bin width. Over whole revolutions at constant W,
-/// every bin therefore receives W per revolution.
+/// every bin therefore receives W per revolution. A pass is timed to R revolutions at the
+/// nominal speed, and the spin perturbation makes the rolled arc differ by a few mm (9.9973
+/// revolutions measured on a class-5 pass, 10.0022 on a smooth one): the arc at the pass's
+/// end then has one passage fewer or more than the rest. The paired round-wheel pass, which
+/// starts at the same place, cancels most of it in the wheel-locked part.
 ///
 /// Each complete revolution (a circumference rolled, counted from the start of the pass) is
 /// also kept as a sample for [`revolution_samples`](Self::revolution_samples): the
