@@ -452,6 +452,12 @@ pub struct PassOptions {
     /// With false only the lowest point is in contact: the contact then jumps where the
     /// second minimum becomes the lower one. The KP models take the whole gap instead.
     pub two_point_contact: bool,
+    /// The rail's own roll θ (torsion) in the contact geometry (default false): each wheel
+    /// looked up in its rail's rolled frame (head at y − hθ, relative roll φ_w − θ, centre
+    /// (r₀ + h)θ over) and the contact frame turned with it. Without it the roll acts on the
+    /// rail's contact velocity and its loads only (the cross-level tilt of the irregularity
+    /// is in the geometry either way). See the crate docs and physics.md for why it is off.
+    pub rail_roll_in_geometry: bool,
     /// Normal contact model. `Hertz` on the contact point's curvatures (lateral curvature
     /// floored, see [`ProfileContact`]); `KikPiotrowski` / `MkpYaw` on the profile gap
     /// ([`ContactGeometrySource::gap_samples`]; the lateral-curvature floor is then not
@@ -492,6 +498,7 @@ impl Default for PassOptions {
             rail_lateral_velocity_filter_hz: 0.0,
             implicit_rail_creep: true,
             two_point_contact: true,
+            rail_roll_in_geometry: false,
             normal_model: NormalModel::Hertz,
             tangential_model: TangentialModel::Fastsim,
             tread_band_half_width_m: f64::INFINITY,
@@ -1264,9 +1271,10 @@ impl CoupledSystem {
                 irr_slope_y[i] = (yp - ym) / (2.0 * h);
             }
             // Each wheel against its own rail (the table's two sides are independent), in
-            // the rail's frame: the rail's rotation θ (its own roll about its torsion axis h
-            // below the contact, and the track plane's tilt by the cross-level
-            // irregularity, about the rails' top) turned back. The rail head's lateral
+            // the rail's frame: the rail's rotation θ (the track plane's tilt by the
+            // cross-level irregularity, about the rails' top, and, with
+            // `rail_roll_in_geometry`, the rail's own roll about its torsion axis h below
+            // the contact) turned back. The rail head's lateral
             // position at the contact height is y − hθ (as in its velocity below; plus the
             // irregularity's alignment ± half the gauge), the wheelset's relative roll
             // φ_w − θ, and its centre, r₀ above the rail top, is r₀θ further over in that
@@ -1279,10 +1287,15 @@ impl CoupledSystem {
             // geometry), the rails' vertical difference as a roll, no rail roll and no
             // rotation of the frame.
             let tilt_irr = (irr[0].0 - irr[1].0) / (2.0 * b);
-            let rail_roll = [rp[0].roll_rad + tilt_irr, rp[1].roll_rad + tilt_irr];
+            let torsion = if self.options.rail_roll_in_geometry {
+                [rp[0].roll_rad, rp[1].roll_rad]
+            } else {
+                [0.0; 2]
+            };
+            let rail_roll = [torsion[0] + tilt_irr, torsion[1] + tilt_irr];
             let rail_head_y = [
-                rp[0].y_m - h_rail * rp[0].roll_rad + irr[0].1,
-                rp[1].y_m - h_rail * rp[1].roll_rad + irr[1].1,
+                rp[0].y_m - h_rail * torsion[0] + irr[0].1,
+                rp[1].y_m - h_rail * torsion[1] + irr[1].1,
             ];
             let shifts = [0, 1].map(|i| xv[d + 1] - rail_head_y[i] + r0 * rail_roll[i]);
             let rolls_rel = rail_roll.map(|r| xv[d + 3] - r);
@@ -2086,8 +2099,13 @@ impl CoupledSystem {
                 let (zi, yi) = self.irregularity.at(s, x_w);
                 zr[i] = rp.z_m + zi;
                 // the rail head as the contact sees it (see `contact_forces`)
-                yr[i] = rp.y_m - h_rail * rp.roll_rad + yi;
-                roll_r[i] = rp.roll_rad;
+                let torsion = if opt.rail_roll_in_geometry {
+                    rp.roll_rad
+                } else {
+                    0.0
+                };
+                yr[i] = rp.y_m - h_rail * torsion + yi;
+                roll_r[i] = torsion;
                 tilt += s.sign() * zi / (2.0 * b);
             }
             let r0 = self.vehicle.wheelsets[w].rolling_radius_m;

@@ -136,12 +136,11 @@
 //!
 //! # Seed Figures 7–10 (tests/seed_figures.rs)
 //! On the Fig. 5 polygon at 75 km/h, smooth track, scenario defaults: wheelset (axle-box)
-//! vertical acceleration 80–130 Hz: I 13.5, II 8.8, III 9.5 m/s² rms (seed ordering holds);
-//! lateral creepage std: I 3.2e-5, II 1.81e-5, III 1.76e-5 (III ≈ II: not reproduced since
-//! each wheel meets its own rolled rail, whose roll under the polygon's force turns the
-//! contact; I 3.0e-5, II 1.5e-5, III 1.6e-5 before, the seed's ordering; Fig. 10 test
-//! ignored); vertical force 80–130 Hz:
-//! I 20.1, II 12.5, III 12.9 kN rms — the seed has II and III above I; here the lumped
+//! vertical acceleration 80–130 Hz: I 13.6, II 8.8, III 9.4 m/s² rms (seed ordering holds);
+//! lateral creepage std: I 3.06e-5, II 1.60e-5, III 1.62e-5 (holds, thinly; with the rail's
+//! own roll in the contact geometry, `PassOptions::rail_roll_in_geometry`, III falls below
+//! II); vertical force 80–130 Hz:
+//! I 20.1, II 12.5, III 12.8 kN rms — the seed has II and III above I; here the lumped
 //! track's single rail/sleeper mass on the ballast spring under each wheel has a real
 //! receptance that crosses zero near 105 Hz, so with the unsprung mass and the contact
 //! spring it makes a wheel–track resonance in the band: its force per unit roughness over

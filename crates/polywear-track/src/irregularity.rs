@@ -134,20 +134,48 @@ impl Irregularity {
     /// else FRA for a track of `length_m` (the sample is periodic beyond its period).
     pub fn generate(params: &TrackParams, length_m: f64) -> Result<Self, TrackError> {
         params.validate()?;
-        if let Some(path) = &params.irregularity_file {
-            return Self::from_file(path);
-        }
-        if params.irregularity_class == 0 {
+        let mut irr = if let Some(path) = &params.irregularity_file {
+            Self::from_file(path)?
+        } else if params.irregularity_class == 0 {
             return Ok(Self::smooth());
+        } else {
+            Self::fra(
+                params.irregularity_class,
+                params.irregularity_seed,
+                params.irregularity_min_wavelength_m,
+                params.irregularity_max_wavelength_m,
+                params.irregularity_sample_m,
+                length_m,
+            )?
+        };
+        irr.scale_gauge(params.irregularity_gauge_scale);
+        Ok(irr)
+    }
+
+    /// Scale the gauge component (left minus right lateral) by `factor`, keeping the
+    /// alignment (their mean): `y_L,R = η_a ± factor·η_g/2`.
+    pub fn scale_gauge(&mut self, factor: f64) {
+        if factor == 1.0 {
+            return;
         }
-        Self::fra(
-            params.irregularity_class,
-            params.irregularity_seed,
-            params.irregularity_min_wavelength_m,
-            params.irregularity_max_wavelength_m,
-            params.irregularity_sample_m,
-            length_m,
-        )
+        let scale = |yl: &mut Vec<f64>, yr: &mut Vec<f64>| {
+            for (l, r) in yl.iter_mut().zip(yr.iter_mut()) {
+                let (a, g) = (0.5 * (*l + *r), *l - *r);
+                *l = a + 0.5 * factor * g;
+                *r = a - 0.5 * factor * g;
+            }
+        };
+        match &mut self.table {
+            Table::Smooth => {}
+            Table::Uniform { data, .. } => {
+                let [_, _, yl, yr] = data;
+                scale(yl, yr);
+            }
+            Table::Measured { data, .. } => {
+                let [_, _, yl, yr] = data;
+                scale(yl, yr);
+            }
+        }
     }
 
     /// FRA class `class` (1 ..= 6) sample over at least `length_m` (see the module docs).

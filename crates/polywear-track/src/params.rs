@@ -222,6 +222,11 @@ pub struct TrackParams {
     pub irregularity_max_wavelength_m: f64,
     /// Sample spacing of the irregularity table, m (> 0, ≤ min wavelength / 8). Default 0.025.
     pub irregularity_sample_m: f64,
+    /// Factor on the gauge component of the irregularity (left minus right lateral; FRA or
+    /// file), 0 ..= 10. Default 1: the class's gauge spectrum as it is (FRA class 5: 4.4 mm
+    /// rms over 1.5–305 m, which takes the contacts into the flange roots on narrow
+    /// stretches). 0 keeps both rails on the alignment (a gauge-free track).
+    pub irregularity_gauge_scale: f64,
     /// Measured irregularity: CSV file with header `x_m,vertical_left_m,vertical_right_m,
     /// lateral_left_m,lateral_right_m` (any column order). Replaces the FRA generator.
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -276,6 +281,7 @@ impl Default for TrackParams {
             irregularity_min_wavelength_m: 1.524,
             irregularity_max_wavelength_m: 304.8,
             irregularity_sample_m: 0.025,
+            irregularity_gauge_scale: 1.0,
             irregularity_file: None,
         }
     }
@@ -473,6 +479,12 @@ impl TrackParams {
             self.irregularity_sample_m,
             1e-4,
             self.irregularity_min_wavelength_m / 8.0,
+        )?;
+        check_range(
+            "irregularity_gauge_scale",
+            self.irregularity_gauge_scale,
+            0.0,
+            10.0,
         )?;
         Ok(())
     }

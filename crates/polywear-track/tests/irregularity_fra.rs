@@ -156,3 +156,48 @@ fn left_right_combination() {
         assert!((0.5 * (yl + yr) - al[j]).abs() < 1e-15, "{j}: alignment");
     }
 }
+
+/// `irregularity_gauge_scale` scales the gauge (left minus right lateral) and leaves the
+/// alignment (their mean) and the vertical profile as they are: 0 puts both rails on the
+/// alignment, 2 doubles the gauge. Exact up to the round-off of (a ± g/2).
+#[test]
+fn gauge_scale_scales_the_gauge_and_keeps_the_alignment() {
+    use polywear_common::Side;
+    use polywear_track::TrackParams;
+    let at = |scale: f64| {
+        let p = TrackParams {
+            irregularity_gauge_scale: scale,
+            ..TrackParams::default()
+        };
+        let irr = Irregularity::generate(&p, 200.0).unwrap();
+        (0..400)
+            .map(|k| {
+                let x = 0.37 * k as f64;
+                (irr.at(Side::Left, x), irr.at(Side::Right, x))
+            })
+            .collect::<Vec<_>>()
+    };
+    let (one, zero, two) = (at(1.0), at(0.0), at(2.0));
+    let mut gauge_sq = 0.0;
+    for ((a, b), c) in one.iter().zip(&zero).zip(&two) {
+        let (g1, g0, g2) = (a.0 .1 - a.1 .1, b.0 .1 - b.1 .1, c.0 .1 - c.1 .1);
+        let (m1, m0, m2) = (
+            0.5 * (a.0 .1 + a.1 .1),
+            0.5 * (b.0 .1 + b.1 .1),
+            0.5 * (c.0 .1 + c.1 .1),
+        );
+        assert!(
+            g0.abs() < 1e-15 && (g2 - 2.0 * g1).abs() < 1e-15,
+            "{g1} {g0} {g2}"
+        );
+        assert!((m0 - m1).abs() < 1e-15 && (m2 - m1).abs() < 1e-15);
+        assert!(a.0 .0 == b.0 .0 && a.1 .0 == c.1 .0, "vertical unchanged");
+        gauge_sq += g1 * g1;
+    }
+    assert!(gauge_sq > 0.0, "class 5 has a gauge component");
+    let bad = TrackParams {
+        irregularity_gauge_scale: -1.0,
+        ..TrackParams::default()
+    };
+    assert_eq!(bad.validate().unwrap_err().key, "irregularity_gauge_scale");
+}

@@ -190,6 +190,7 @@ pub fn pass_options(sc: &Scenario, channels: Vec<String>) -> PassOptions {
         fastsim_elements_x: sc.contact.elements_along_x,
         wear_substeps: sc.contact.wear_substeps,
         two_point_contact: sc.contact.two_point_contact,
+        rail_roll_in_geometry: sc.contact.rail_roll_in_geometry,
         normal_model: sc.contact.normal_model,
         tangential_model: sc.contact.tangential_model,
         circumference_m: sc.wheelset.circumference_m,

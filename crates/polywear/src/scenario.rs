@@ -292,6 +292,16 @@ pub struct ContactSection {
     /// second minimum becomes the lower (as before session 9, 22 December 2026). No effect
     /// with the KP models, whose patches cover the whole gap.
     pub two_point_contact: bool,
+    /// The rail's own roll (its torsion about an axis `rail_contact_height_m` below the
+    /// contact) in the contact geometry (default false): when true each wheel is looked up
+    /// in its rail's rolled frame (head at y − hθ, relative roll φ_w − θ, the centre (r₀ +
+    /// h)θ over) and the contact frame turns with the rail. The roll always acts on the
+    /// rail's velocity at the contact and on its loads. Off by default: with it the
+    /// rough-track wear of a pass scatters about 20× more (session 10: the unbounded change
+    /// of the main job's first iteration 50–170 µm against 1–9 µm), through the loop rail
+    /// roll → contact position and angle → lateral force → roll moment, on the track's roll
+    /// stiffness and torsion axis, which are estimates not yet validated for this use.
+    pub rail_roll_in_geometry: bool,
 }
 
 impl Default for ContactSection {
@@ -309,6 +319,7 @@ impl Default for ContactSection {
             elements_along_x: 20,
             wear_substeps: polywear_contact::patch::DEFAULT_WEAR_SUBSTEPS,
             two_point_contact: true,
+            rail_roll_in_geometry: false,
         }
     }
 }
