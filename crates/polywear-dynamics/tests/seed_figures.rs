@@ -156,7 +156,8 @@ fn seed_fig7_wheelset_acceleration_80_130hz() {
     // flexible wheelset (Model-I and -III) than with the rigid one (Model-II): the
     // wheelset's first bending modes (81 Hz free-free, raised towards 100 Hz in contact)
     // resonate in that band and move the journals. Ordering only (the seed gives figures,
-    // not values); measured I 13.51, II 8.82, III 9.38 m/s² rms (Δt 1e-4 s, implicit rail-head
+    // not values); measured I 13.55, II 8.80, III 9.44 m/s² rms (session 10; session 9 13.51,
+    // 8.82, 9.38; Δt 1e-4 s, implicit rail-head
     // creep; with the former 100 Hz rail-velocity filter at 5e-5 s: 13.26, 8.61, 9.26).
     let [m1, m2, m3] = all_models();
     assert!(

@@ -20,8 +20,9 @@ pub struct EvolutionParams {
     /// Whole wheel revolutions simulated per pass after settling, over which the wear is
     /// accumulated (default 10 ≈ 39 m, ≈ 2 s at 70 km/h (trust tag D)), 1 ..= 100000. With
     /// the coherence split the default pass underestimates the flat-driven growth per
-    /// iteration about 2–2.5× against 160 revolutions (measured on the main job); use ≥ 40
-    /// for absolute growth rates (physics.md, "Scaling a short pass").
+    /// iteration about 2–2.6× against 160 revolutions (measured on the main job before
+    /// session 10's geometry; the wear scatters more since, seed-figures.md); use ≥ 40 for
+    /// absolute growth rates (physics.md, "Scaling a short pass").
     pub pass_revolutions: u32,
     /// Distance run before the wear is recorded, so that the start-up transient has decayed, m
     /// (default 15 m), 0 ..= 10000. The settling runs with an artificial mass-proportional

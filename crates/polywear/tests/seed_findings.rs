@@ -239,15 +239,15 @@ fn assert_fixed_frequency(g_lo: &[f64], g_hi: &[f64], v_lo: f64, v_hi: f64, what
 /// The same finding as a growth rate: at 70 km/h the fastest growth of orders 16–25 with the
 /// flexible wheelset (Model-I) is far above the rigid wheelset's (Model-II), whose orders
 /// 18–25 do not grow at all on a smooth track. Measured (session 10, each wheel against its
-/// own rail): Model-I 7.4e-2 per iteration, Model-II 2.1e-2, 3.4×; Model-II's orders 18–25
+/// own rail): Model-I 7.4e-2 per iteration, Model-II 2.1e-2, 3.5×; Model-II's orders 18–25
 /// at most −9.7e-3. Session 9: Model-I 7.6e-2 per iteration,
 /// Model-II 2.3e-2 (to the digits shown the same as before session 7: that session's change to
 /// Model-II and -III here was mostly the longitudinal inconsistency session 8 removed;
 /// session 7's correction without the kinematic radius term along x: 2.8e-2;
 /// 7.7e-2 and 2.3e-2 before session 7's implicit creep correction with the wheel's velocity
 /// increment; 3.3e-2 and 1.3e-2 before the wear's slip-zone sub-grid); asserted with a factor
-/// 1.5 (measured 3.3). Model-II's orders 18–25 decay: their largest rate is −1.1e-2
-/// (−7.1e-3 in session 7; asserted < 0).
+/// 1.5 (measured 3.5; session 9 3.3). Model-II's orders 18–25 decay: their largest rate is
+/// −9.7e-3 (session 9 −1.1e-2, session 7 −7.1e-3; asserted < 0).
 #[test]
 fn flexible_wheelset_growth_rate_of_orders_16_to_25() {
     let g1 = growth_ratio("paper-flat-model-i", 70.0);
@@ -268,12 +268,13 @@ fn flexible_wheelset_growth_rate_of_orders_16_to_25() {
 /// series with the wheelset's modes), but it remains: at 70 km/h on the smooth track
 /// Model-III's fastest rate over orders 18–21 is +1.9e-2 per iteration, Model-II's −9.7e-3
 /// (all four decay; session 10, each wheel against its own rail; session 9: +2.0e-2 and
-/// −1.1e-2; with the rail's roll in the geometry +3.1e-2 and −5.3e-3), Model-I's +7.6e-2 (session 7, without the kinematic radius term along
+/// −1.1e-2; with the rail's roll in the geometry +3.1e-2 and −5.3e-3), Model-I's +7.6e-2 (session 9; 7.4e-2 in session 10, above; session 7, without the kinematic radius term along
 /// x: +2.4e-2, −7.1e-3, +7.6e-2; before session 7's implicit creep correction with the
 /// wheel's increment: +2.0e-2, −1.1e-2, +7.7e-2). Asserted: Model-III's is positive and
 /// above Model-II's by at least 1e-2 (measured 2.9e-2; session 9 3.1e-2). On the class-5 track of the Figure 13 runs
-/// the irregularity drives growth in both models as well; with two-point contact (session 9)
-/// Model-III stands 1.3 dB above Model-II there at iteration 10 (seed-figures.md).
+/// the irregularity drives growth in both models as well; since session 10 Model-III stands
+/// 2.0 dB above Model-II there at iteration 10 and 1.4 dB below at iteration 20 (session 9:
+/// 1.3 dB above at iteration 10; seed-figures.md).
 #[test]
 fn wheelset_flexibility_grows_orders_18_to_21_with_flexible_rails() {
     let g2 = growth_ratio("paper-flat-model-ii", 70.0);
@@ -294,7 +295,7 @@ fn wheelset_flexibility_grows_orders_18_to_21_with_flexible_rails() {
 /// rate of orders 7–8 (session 10, each wheel against its own rail): Model-I +1.19e-2 per
 /// iteration, Model-II +3.55e-2, Model-III +1.29e-2 (session 9: +8.8e-3, +3.8e-2, +1.2e-2). With the
 /// rail's own roll in the geometry (`rail_roll_in_geometry`, off by default) Model-III's
-/// decay instead (−8.7e-3 against Model-I's −8.0e-3): the rails' outward roll of about 0.1
+/// orders 7–8 decay instead (−8.7e-3, below Model-I's −8.0e-3): the rails' outward roll of about 0.1
 /// mrad under the wheel moves each contact by about 70 µm, and this smooth-track growth of
 /// 1e-2 per iteration turns its sign with it. Asserted: Model-II above twice Model-I
 /// (measured 3.0×), Model-III above Model-I (measured 1.08×: a thin margin).
