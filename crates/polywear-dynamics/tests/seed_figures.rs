@@ -197,7 +197,7 @@ fn seed_fig10_lateral_creepage_fluctuation() {
     // in the contact geometry (`rail_roll_in_geometry`, off by default) it is not reproduced:
     // under the polygon's 80–130 Hz vertical force the eccentric contact rolls the rail
     // (≈ 0.1 mrad), which turns its profile under the wheel; Model-II's contact angle then
-    // fluctuates with sd 3.5e-4 rad (3.2e-5 without) and its lateral creepage (mostly the
+    // fluctuates with sd 3.5e-4 rad (1.2e-4 without the option, 3.2e-5 in session 9) and its lateral creepage (mostly the
     // polygon's vertical slip projected by sin γ) rises to 1.81e-5, above Model-III's 1.76e-5.
 
     // Seed §3.1 (Figs. 9–10): the lateral creepage fluctuates more with the flexible

@@ -1,0 +1,79 @@
+//! `PassOptions::rail_roll_in_geometry` (off by default): with it the rail's own roll turns
+//! its profile under the wheel. Model-II (rigid wheelset, modal rails) on the smooth track
+//! under the Figure 5 stand-in's 17th–24th orders at 75 km/h: the polygon's vertical force
+//! rolls the rail through the contact's eccentricity (≈ 0.1 mrad), and with the option the
+//! contact angle of wheel 1l follows that roll. Measured (session 10, two revolutions):
+//! standard deviation of the contact angle 3.2e-4 rad with the option, 1.2e-4 rad without
+//! (the rail's lateral deflection alone; 3.2e-5 in session 9, when both wheels took the
+//! rails' mean). Asserted: more than twice as large with it (measured 2.7×).
+
+mod common;
+use polywear_dynamics::coupled::{
+    required_track_length_m, ChannelRecorder, CoupledSystem, Flexibility, HarmonicWheel,
+    PassOptions, SmoothTrack, WheelSurface,
+};
+use polywear_track::{modal::ModalTrack, TrackParams};
+use polywear_vehicle::{LocomotiveParams, VehicleModel, WheelsetParams};
+
+/// Standard deviation of the contact angle of wheel 1l over the last two thirds of a pass.
+fn contact_angle_sd(rail_roll_in_geometry: bool) -> f64 {
+    let v = VehicleModel::rigid(&LocomotiveParams::default(), &WheelsetParams::default()).unwrap();
+    let tp = TrackParams {
+        irregularity_class: 0,
+        ..TrackParams::default()
+    };
+    let opts = PassOptions {
+        speed_kmh: 75.0,
+        revolutions: 2,
+        channels: vec!["contact_angle_1l".into()],
+        rail_roll_in_geometry,
+        ..PassOptions::default()
+    };
+    let track =
+        Box::new(ModalTrack::new(&tp, required_track_length_m(&v, &tp, &opts).unwrap()).unwrap());
+    let geom = Box::new(common::s1002_chn60(&tp));
+    let mut sys =
+        CoupledSystem::new(Flexibility::II, v, track, geom, Box::new(SmoothTrack), opts).unwrap();
+    // the Figure 5 stand-in's two humps (orders 17–24, 20–28 dB re 1 µm rms)
+    let levels = [
+        (17, 22.0),
+        (18, 26.0),
+        (19, 28.0),
+        (20, 25.0),
+        (21, 21.0),
+        (22, 20.0),
+        (23, 24.0),
+        (24, 23.0),
+    ];
+    let wheel = HarmonicWheel {
+        circumference_m: 3.927,
+        harmonics: levels
+            .iter()
+            .map(|&(n, l): &(u32, f64)| {
+                (
+                    n,
+                    std::f64::consts::SQRT_2 * 10f64.powf(l / 20.0) * 1e-6,
+                    (n as f64 * 137.507764).rem_euclid(360.0).to_radians(),
+                )
+            })
+            .collect(),
+    };
+    let surfaces: [&dyn WheelSurface; 1] = [&wheel];
+    let mut rec = ChannelRecorder::default();
+    sys.run_pass(&surfaces, &mut rec).unwrap();
+    let a = rec.column(0);
+    let tail = &a[a.len() / 3..];
+    let n = tail.len() as f64;
+    let m = tail.iter().sum::<f64>() / n;
+    (tail.iter().map(|v| (v - m) * (v - m)).sum::<f64>() / n).sqrt()
+}
+
+#[test]
+fn the_rails_own_roll_turns_the_contact_only_with_the_option() {
+    let (with, without) = (contact_angle_sd(true), contact_angle_sd(false));
+    println!(
+        "contact angle sd of wheel 1l: {with:.3e} rad with the rail's roll, {without:.3e} without"
+    );
+    assert!(with > 2.0 * without, "{with:e} against {without:e}");
+    assert!(without > 0.0);
+}
