@@ -1287,16 +1287,9 @@ impl CoupledSystem {
             // geometry), the rails' vertical difference as a roll, no rail roll and no
             // rotation of the frame.
             let tilt_irr = (irr[0].0 - irr[1].0) / (2.0 * b);
-            let torsion = if self.options.rail_roll_in_geometry {
-                [rp[0].roll_rad, rp[1].roll_rad]
-            } else {
-                [0.0; 2]
-            };
-            let rail_roll = [torsion[0] + tilt_irr, torsion[1] + tilt_irr];
-            let rail_head_y = [
-                rp[0].y_m - h_rail * torsion[0] + irr[0].1,
-                rp[1].y_m - h_rail * torsion[1] + irr[1].1,
-            ];
+            let heads = [0, 1].map(|i| self.rail_head(&rp[i], irr[i].1));
+            let rail_roll = heads.map(|(_, torsion)| torsion + tilt_irr);
+            let rail_head_y = heads.map(|(y, _)| y);
             let shifts = [0, 1].map(|i| xv[d + 1] - rail_head_y[i] + r0 * rail_roll[i]);
             let rolls_rel = rail_roll.map(|r| xv[d + 3] - r);
             // the wheelset against the track centre (the `lateral_shift` channel)
@@ -1704,6 +1697,20 @@ impl CoupledSystem {
         self.options.implicit_rail_creep && self.rail_filter_alpha >= 1.0
     }
 
+    /// The rail head as the contact geometry takes it: its lateral position at the contact
+    /// height `rail_contact_height_m` above the torsion axis (`y − hθ`, plus the
+    /// irregularity's lateral `irr_lateral_m`) and the rail's own roll θ, both with θ only
+    /// when `rail_roll_in_geometry` (else θ = 0 and the head is the axis's position).
+    fn rail_head(&self, rp: &polywear_track::RailPoint, irr_lateral_m: f64) -> (f64, f64) {
+        let torsion = if self.options.rail_roll_in_geometry {
+            rp.roll_rad
+        } else {
+            0.0
+        };
+        let h = self.options.rail_contact_height_m;
+        (rp.y_m - h * torsion + irr_lateral_m, torsion)
+    }
+
     /// Implicit rail-head creep damping (called after the track's accelerations and a first
     /// evaluation of the vehicle's under the explicit forces, before the final one). The
     /// creep force acts on the rail head as a damper `c = ∂F/∂η / V` (≈ 5e5 N s/m
@@ -2089,7 +2096,6 @@ impl CoupledSystem {
             let mut zr = [0.0; 2];
             let mut yr = [0.0; 2];
             let mut roll_r = [0.0; 2];
-            let h_rail = opt.rail_contact_height_m;
             let mut tilt = 0.0;
             for s in Side::BOTH {
                 let i = s.index();
@@ -2099,13 +2105,7 @@ impl CoupledSystem {
                 let (zi, yi) = self.irregularity.at(s, x_w);
                 zr[i] = rp.z_m + zi;
                 // the rail head as the contact sees it (see `contact_forces`)
-                let torsion = if opt.rail_roll_in_geometry {
-                    rp.roll_rad
-                } else {
-                    0.0
-                };
-                yr[i] = rp.y_m - h_rail * torsion + yi;
-                roll_r[i] = torsion;
+                (yr[i], roll_r[i]) = self.rail_head(&rp, yi);
                 tilt += s.sign() * zi / (2.0 * b);
             }
             let r0 = self.vehicle.wheelsets[w].rolling_radius_m;

@@ -9,8 +9,8 @@
 
 mod common;
 use polywear_dynamics::coupled::{
-    required_track_length_m, ChannelRecorder, CoupledSystem, Flexibility, HarmonicWheel,
-    PassOptions, SmoothTrack, WheelSurface,
+    required_track_length_m, ChannelRecorder, CoupledSystem, Flexibility, PassOptions, SmoothTrack,
+    WheelSurface,
 };
 use polywear_track::{modal::ModalTrack, TrackParams};
 use polywear_vehicle::{LocomotiveParams, VehicleModel, WheelsetParams};
@@ -34,30 +34,7 @@ fn contact_angle_sd(rail_roll_in_geometry: bool) -> f64 {
     let geom = Box::new(common::s1002_chn60(&tp));
     let mut sys =
         CoupledSystem::new(Flexibility::II, v, track, geom, Box::new(SmoothTrack), opts).unwrap();
-    // the Figure 5 stand-in's two humps (orders 17–24, 20–28 dB re 1 µm rms)
-    let levels = [
-        (17, 22.0),
-        (18, 26.0),
-        (19, 28.0),
-        (20, 25.0),
-        (21, 21.0),
-        (22, 20.0),
-        (23, 24.0),
-        (24, 23.0),
-    ];
-    let wheel = HarmonicWheel {
-        circumference_m: 3.927,
-        harmonics: levels
-            .iter()
-            .map(|&(n, l): &(u32, f64)| {
-                (
-                    n,
-                    std::f64::consts::SQRT_2 * 10f64.powf(l / 20.0) * 1e-6,
-                    (n as f64 * 137.507764).rem_euclid(360.0).to_radians(),
-                )
-            })
-            .collect(),
-    };
+    let wheel = common::figure5_wheel();
     let surfaces: [&dyn WheelSurface; 1] = [&wheel];
     let mut rec = ChannelRecorder::default();
     sys.run_pass(&surfaces, &mut rec).unwrap();

@@ -12,22 +12,11 @@
 use polywear_common::Side;
 mod common;
 use polywear_dynamics::coupled::{
-    required_track_length_m, ChannelRecorder, CoupledSystem, Flexibility, HarmonicWheel,
-    PassOptions, SmoothTrack, WheelSurface,
+    required_track_length_m, ChannelRecorder, CoupledSystem, Flexibility, PassOptions, SmoothTrack,
+    WheelSurface,
 };
 use polywear_track::{lumped::LumpedTrack, modal::ModalTrack, TrackModel, TrackParams};
 use polywear_vehicle::{wheelset_modes, LocomotiveParams, VehicleModel, WheelsetParams};
-
-const LEVELS_DB: [(u32, f64); 8] = [
-    (17, 22.0),
-    (18, 26.0),
-    (19, 28.0),
-    (20, 25.0),
-    (21, 21.0),
-    (22, 20.0),
-    (23, 24.0),
-    (24, 23.0),
-];
 
 /// Band rms of `x` (sampled at `dt`) between `f_lo` and `f_hi` Hz (mean removed), from the
 /// DFT bins in the band (Parseval; a rectangular window over whole revolutions).
@@ -105,19 +94,7 @@ fn polygon_pass(flex: Flexibility) -> Figures {
     };
     let geom = Box::new(common::s1002_chn60(&tp));
     let mut sys = CoupledSystem::new(flex, v, track, geom, Box::new(SmoothTrack), opts).unwrap();
-    let wheel = HarmonicWheel {
-        circumference_m: 3.927,
-        harmonics: LEVELS_DB
-            .iter()
-            .map(|&(n, l)| {
-                (
-                    n,
-                    std::f64::consts::SQRT_2 * 10f64.powf(l / 20.0) * 1e-6,
-                    (n as f64 * 137.507764).rem_euclid(360.0).to_radians(),
-                )
-            })
-            .collect(),
-    };
+    let wheel = common::figure5_wheel();
     let surfaces: [&dyn WheelSurface; 1] = [&wheel];
     let mut rec = ChannelRecorder::default();
     let summary = sys.run_pass(&surfaces, &mut rec).unwrap();
