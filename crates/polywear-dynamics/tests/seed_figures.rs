@@ -1,6 +1,6 @@
 //! Seed Figures 7–10 features (issue 4 "Validation") on the polygon case: the 17th–24th order
 //! polygon of seed Figure 5 (the project's stand-in: the levels in dB re 1 µm rms of
-//! `polywear_evolution::PAPER_FIGURE5_LEVELS_DB`, amplitude √2·10^(L/20) µm, phase
+//! `polywear_evolution::PAPER_FIGURE5_LEVELS_DB` (tests/common::figure5_wheel), amplitude √2·10^(L/20) µm, phase
 //! 137.5°·n, as the `paper-polygon-model-*` presets build it) at 75 km/h, friction 0.55,
 //! S1002-D1250 on CHN60 with cant 1/40 (the scenario defaults), the built-in flexible
 //! wheelset, on each model. The track is smooth (irregularity class 0) so that the 80–130 Hz

@@ -22,30 +22,18 @@ pub fn s1002_chn60(tp: &TrackParams) -> ProfileContact {
     ProfileContact::new(table, 2.06e11, 0.28).unwrap()
 }
 
-/// The seed's Figure 5 stand-in (as `polywear_evolution::PAPER_FIGURE5_LEVELS_DB` and the
-/// `paper-polygon-model-*` presets build it): orders 17–24 at these levels in dB re 1 µm rms.
-#[allow(dead_code)]
-pub const FIGURE5_LEVELS_DB: [(u32, f64); 8] = [
-    (17, 22.0),
-    (18, 26.0),
-    (19, 28.0),
-    (20, 25.0),
-    (21, 21.0),
-    (22, 20.0),
-    (23, 24.0),
-    (24, 23.0),
-];
-
-/// The Figure 5 stand-in on a 3.927 m wheel: amplitude √2·10^(L/20) µm, phase 137.5°·n.
+/// The seed's Figure 5 stand-in on a 3.927 m wheel, as the `paper-polygon-model-*` presets
+/// build it: orders 17–24 at `polywear_evolution::PAPER_FIGURE5_LEVELS_DB` (dB re 1 µm rms),
+/// amplitude √2·10^(L/20) µm, phase 137.5°·n.
 #[allow(dead_code)]
 pub fn figure5_wheel() -> HarmonicWheel {
     HarmonicWheel {
         circumference_m: 3.927,
-        harmonics: FIGURE5_LEVELS_DB
+        harmonics: polywear_evolution::PAPER_FIGURE5_LEVELS_DB
             .iter()
             .map(|&(n, l)| {
                 (
-                    n,
+                    n as u32,
                     std::f64::consts::SQRT_2 * 10f64.powf(l / 20.0) * 1e-6,
                     (n as f64 * 137.507764).rem_euclid(360.0).to_radians(),
                 )
