@@ -149,6 +149,45 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             total / s.wall_s
         );
     }
+    // the moving beam (`beam_window_m`) against the beam under the whole pass: Model-III,
+    // Hertz + FASTSIM, 10 and 40 revolutions
+    for (revs, window) in [(10u32, 0.0), (10, 10.0), (40, 0.0), (40, 10.0)] {
+        let label = format!("Model-III beam {revs} rev window {window} m");
+        if !wanted(&label) {
+            continue;
+        }
+        let v = VehicleModel::flexible(&loco, &wsp, &modes)?;
+        let opts = PassOptions {
+            revolutions: revs,
+            beam_window_m: window,
+            ..PassOptions::default()
+        };
+        let length = required_track_length_m(&v, &tp, &opts)?;
+        let track = Box::new(ModalTrack::new(&tp, length)?);
+        let geom = Box::new(polywear_dynamics::coupled::ProfileContact::new(
+            table.clone(),
+            2.06e11,
+            0.28,
+        )?);
+        let mut sys = CoupledSystem::new(
+            Flexibility::III,
+            v,
+            track,
+            geom,
+            Box::new(SmoothTrack),
+            opts,
+        )?;
+        let c0 = cpu_s();
+        let s = sys.run_pass(&surfaces, &mut Null)?;
+        let cpu = cpu_s() - c0;
+        let total = s.simulated_s + sys_settle();
+        println!(
+            "{label}: {:.2} simulated s per CPU s ({:.2} per wall s; beam {length:.1} m, moved {:.1} m)",
+            total / cpu,
+            total / s.wall_s,
+            s.beam_moved_m
+        );
+    }
     Ok(())
 }
 

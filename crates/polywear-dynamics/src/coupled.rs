@@ -475,6 +475,14 @@ pub struct PassOptions {
     /// lives. Default infinite (every strip, the seed's Eq. 11 as written); the scenario's
     /// `evolution.tread_band_half_width_m` sets it.
     pub tread_band_half_width_m: f64,
+    /// Moving modal beam: the distance the vehicle runs on the beam before the beam is
+    /// moved on under it by whole sleeper spacings, m (≥ 0; default 0 = one beam under the
+    /// whole settling and pass). With a value below the pass's distance the beam is
+    /// [`required_track_length_m`]'s for this distance instead of the whole pass's, so a
+    /// long pass costs per step what a short one does (the rail field is carried over by
+    /// [`polywear_track::window`]; the irregularity stays that of the line). No effect on
+    /// the lumped track. The scenario's `simulation.beam_window_m` defaults to 10.
+    pub beam_window_m: f64,
 }
 
 impl Default for PassOptions {
@@ -502,6 +510,7 @@ impl Default for PassOptions {
             normal_model: NormalModel::Hertz,
             tangential_model: TangentialModel::Fastsim,
             tread_band_half_width_m: f64::INFINITY,
+            beam_window_m: 0.0,
         }
     }
 }
@@ -538,6 +547,7 @@ impl PassOptions {
             ));
         }
         check_non_negative("rail_contact_height_m", self.rail_contact_height_m)?;
+        check_non_negative("beam_window_m", self.beam_window_m)?;
         check_positive("circumference_m", self.circumference_m)?;
         check_range(
             "rail_lateral_velocity_filter_hz",
@@ -634,6 +644,9 @@ pub struct PassSummary {
     pub mean_normal_force_n: Vec<[f64; 2]>,
     /// Steps with at least one wheel out of contact.
     pub loss_of_contact_steps: u64,
+    /// Distance the modal beam was moved on under the vehicle over the settling and the
+    /// pass ([`PassOptions::beam_window_m`]), m (0 without a moving beam).
+    pub beam_moved_m: f64,
     /// Warnings of the pass: a wheel whose lateral creepage carries a small limit cycle at
     /// the Nyquist frequency (the creep force's loop through the rail head marginally
     /// stable at this step and speed), with its amplitude. A developed cycle (amplitude
@@ -899,6 +912,12 @@ pub struct CoupledSystem {
     // run state
     speed_m_s: f64,
     x0_m: f64,
+    /// Position on the line of the beam's origin (moved on by a moving beam), m: the
+    /// irregularity is read at beam position + this.
+    beam_offset_m: f64,
+    /// The track has no beam to move (the lumped track): skip the check for the rest of
+    /// the pass.
+    beam_fixed: bool,
     t_offset_s: f64,
     settling: bool,
     compute_wear: bool,
@@ -1004,6 +1023,8 @@ impl CoupledSystem {
             channel_values: Vec::new(),
             speed_m_s: options.speed_kmh / 3.6,
             x0_m: options.start_x_m,
+            beam_offset_m: 0.0,
+            beam_fixed: false,
             t_offset_s: 0.0,
             settling: false,
             compute_wear: true,
@@ -1263,10 +1284,11 @@ impl CoupledSystem {
             for side in Side::BOTH {
                 let i = side.index();
                 rp[i] = self.track.rail_point(xt, vt, 2 * w + i, side, x_w);
-                irr[i] = self.irregularity.at(side, x_w);
+                let x_line = x_w + self.beam_offset_m;
+                irr[i] = self.irregularity.at(side, x_line);
                 let h = 1e-3;
-                let (zp, yp) = self.irregularity.at(side, x_w + h);
-                let (zm, ym) = self.irregularity.at(side, x_w - h);
+                let (zp, yp) = self.irregularity.at(side, x_line + h);
+                let (zm, ym) = self.irregularity.at(side, x_line - h);
                 irr_rate_z[i] = v_nom * (zp - zm) / (2.0 * h);
                 irr_slope_y[i] = (yp - ym) / (2.0 * h);
             }
@@ -2035,6 +2057,8 @@ impl CoupledSystem {
         // this reset the start drifted by the settling distance on every call and later
         // iterations began beyond the stretch of track built for the pass.
         self.x0_m = opt.start_x_m;
+        self.beam_offset_m = 0.0;
+        self.beam_fixed = false;
         self.t_offset_s = 0.0;
         self.rail_vy_filtered.iter_mut().for_each(|v| *v = 0.0);
         self.rail_vx_filtered.iter_mut().for_each(|v| *v = 0.0);
@@ -2153,6 +2177,7 @@ impl CoupledSystem {
             let n_settle = (opt.settle_time_s / opt.time_step_s).round() as u64;
             for _ in 0..n_settle {
                 integ.step(&mut ps).map_err(label)?;
+                ps.sys.move_beam_on(&mut integ);
             }
         }
         let n_settle_steps = integ.step_index();
@@ -2193,6 +2218,7 @@ impl CoupledSystem {
         let mut nyq = vec![NyquistMonitor::default(); n_wheels];
         for k in 1..=steps {
             integ.step(&mut ps).map_err(label)?;
+            ps.sys.move_beam_on(&mut integ);
             let t = integ.time_s();
             let mut lost = false;
             for i in 0..n_wheels {
@@ -2293,8 +2319,37 @@ impl CoupledSystem {
             settled_wheel_loads_n: settled,
             mean_normal_force_n: mean,
             loss_of_contact_steps: loss,
+            beam_moved_m: ps.sys.beam_offset_m,
             warnings,
         })
+    }
+
+    /// A moving beam ([`PassOptions::beam_window_m`]): once the vehicle has run that far
+    /// on the beam since its start, move the beam on by whole sleeper spacings (up to the
+    /// distance run) and carry the track's state over (the integrator's displacements,
+    /// velocities and accelerations of the track DOFs), the vehicle's beam position and the
+    /// beam's offset along the line with it. Between steps; nothing else holds a beam
+    /// position from one step to the next.
+    fn move_beam_on(&mut self, integ: &mut ZhaiIntegrator) {
+        let w = self.options.beam_window_m;
+        if w <= 0.0 || self.beam_fixed {
+            return;
+        }
+        let run = self.x0_m + self.speed_m_s * integ.time_s() - self.options.start_x_m;
+        if run < w {
+            return;
+        }
+        let nv = self.n_vehicle();
+        let [x, v, a, ap] = integ.fields_mut();
+        let mut fields = [&mut x[nv..], &mut v[nv..], &mut a[nv..], &mut ap[nv..]];
+        match self.track.shift_beam(run, &mut fields) {
+            Some(moved) => {
+                self.x0_m -= moved;
+                self.beam_offset_m += moved;
+            }
+            // a run of at least one spacing that does not move: no beam to move
+            None => self.beam_fixed = run >= 2.0 * w.max(1.0),
+        }
     }
 
     /// The creepages `[ξ, η, φ]` of every wheel (index 2·wheelset + side) for a given
@@ -2345,19 +2400,46 @@ fn relabel(e: DynamicsError, phase: &str, step0: u64, t0_s: f64) -> DynamicsErro
 }
 
 /// Length of modal beam needed for a pass with `options` of `vehicle` (first to last
-/// wheelset plus the settling and pass distance plus the track's end margins, rounded up to
-/// whole sleeper spacings): pass it to `ModalTrack::new`.
+/// wheelset plus the distance run on the beam plus the track's end margins, rounded up to
+/// whole sleeper spacings): pass it to `ModalTrack::new`. The distance is the settling's
+/// and the pass's, or [`PassOptions::beam_window_m`] when that is shorter (a moving beam).
 pub fn required_track_length_m(
     vehicle: &VehicleModel,
     track: &polywear_track::TrackParams,
     options: &PassOptions,
 ) -> Result<f64, ParamError> {
+    let w = options.beam_window_m;
+    let on_beam = if w > 0.0 && w < options.distance_m() {
+        w
+    } else {
+        options.distance_m()
+    };
+    track_length_for(vehicle, track, options, on_beam)
+}
+
+/// Length of line a pass runs over, m: [`required_track_length_m`] of the whole settling and
+/// pass distance, whether or not the beam moves on. Generate the track's irregularity over
+/// it (a shorter one repeats along the pass).
+pub fn required_line_length_m(
+    vehicle: &VehicleModel,
+    track: &polywear_track::TrackParams,
+    options: &PassOptions,
+) -> Result<f64, ParamError> {
+    track_length_for(vehicle, track, options, options.distance_m())
+}
+
+fn track_length_for(
+    vehicle: &VehicleModel,
+    track: &polywear_track::TrackParams,
+    options: &PassOptions,
+    distance_m: f64,
+) -> Result<f64, ParamError> {
     let xs: Vec<f64> = vehicle.wheelsets.iter().map(|w| w.x_m).collect();
     let front = xs.iter().cloned().fold(f64::MIN, f64::max);
     let rear = xs.iter().cloned().fold(f64::MAX, f64::min);
     // the beam starts at x = 0: the rear wheelset at the start must be inside the margin
-    let end = options.start_x_m + front + options.distance_m();
-    let l = track.track_length_m(front - rear, options.distance_m())?;
+    let end = options.start_x_m + front + distance_m;
+    let l = track.track_length_m(front - rear, distance_m)?;
     if options.start_x_m + rear < track.sleeper_spacing_m {
         return Err(ParamError::new(
             "start_x_m",

@@ -324,6 +324,14 @@ impl ZhaiIntegrator {
     pub fn dt_s(&self) -> f64 {
         self.dt_s
     }
+    /// The displacements, velocities, accelerations and the previous step's accelerations,
+    /// to be changed together by a linear map of the state that the system's equations
+    /// commute with (a change of coordinates between steps, e.g. a track beam moved on
+    /// under the vehicle); the integration continues without a restart.
+    pub fn fields_mut(&mut self) -> [&mut [f64]; 4] {
+        [&mut self.x, &mut self.v, &mut self.a, &mut self.a_prev]
+    }
+
     /// Overwrite the displacements and velocities (e.g. after static settling); the next
     /// call to [`ZhaiIntegrator::initialise`] is needed to refresh the accelerations.
     pub fn state_mut(&mut self) -> (&mut [f64], &mut [f64]) {

@@ -69,6 +69,7 @@ pub mod lumped;
 pub mod modal;
 pub mod params;
 pub mod statics;
+pub mod window;
 pub mod winkler;
 
 pub use params::{Projection, RailProperties, RailSection, TrackParams};
@@ -276,6 +277,19 @@ pub trait TrackModel: Send {
         wheel_b: usize,
         x_b_m: f64,
     ) -> [f64; 4];
+
+    /// Move the beam on under a moving vehicle (a moving window, see [`crate::window`]) by
+    /// the largest whole number of sleeper spacings not above `max_shift_m`: every
+    /// state-sized vector in `fields` (displacements, velocities, the integrator's
+    /// accelerations) becomes that of the beam whose origin lies that much further on, the
+    /// new stretch ahead at rest. Positions on the beam then read the distance moved less
+    /// for the same point of the line. Returns the distance moved, m, or `None` (nothing
+    /// changed) when the model has no beam to move (the lumped track travels with its
+    /// wheels) or the shift would be no spacing or the whole beam. Allocates when the
+    /// number of spacings differs from the last call's.
+    fn shift_beam(&mut self, _max_shift_m: f64, _fields: &mut [&mut [f64]]) -> Option<f64> {
+        None
+    }
 
     /// Highest natural frequency of the model, Hz (sets the stable time step).
     fn highest_frequency_hz(&self) -> f64;

@@ -220,6 +220,9 @@ pub struct ModalTrack {
     sin_cache: SinCache,
     highest_hz: f64,
     stable_dt_s: f64,
+    /// [`crate::window::shift_matrix`] of the last shift: (spans, columns, matrix).
+    shift: Option<(usize, usize, Vec<f64>)>,
+    shift_tmp: Vec<f64>,
 }
 
 fn bending_modes(ei: f64, m: f64, length: f64, omega_c: f64) -> Vec<f64> {
@@ -429,6 +432,8 @@ impl ModalTrack {
             ),
             highest_hz: 0.0,
             stable_dt_s: 0.0,
+            shift: None,
+            shift_tmp: Vec::new(),
         };
         track.highest_hz = track.estimate_highest_frequency_hz();
         track.stable_dt_s = track.estimate_stable_step_s();
@@ -1180,6 +1185,63 @@ impl TrackModel for ModalTrack {
 
         // 4. wheel loads at moving points
         self.add_load_accelerations(loads, acc);
+    }
+
+    fn shift_beam(&mut self, max_shift_m: f64, fields: &mut [&mut [f64]]) -> Option<f64> {
+        let lay = &self.layout;
+        if max_shift_m.is_nan() || max_shift_m <= 0.0 {
+            return None;
+        }
+        let spans = (max_shift_m / self.spacing_m + 1e-9).floor() as usize;
+        if spans == 0 || spans >= lay.spans {
+            return None;
+        }
+        let delta = spans as f64 * self.spacing_m;
+        let n_max = [
+            &self.vertical,
+            &self.lateral,
+            &self.torsion,
+            &self.longitudinal,
+        ]
+        .iter()
+        .map(|f| f.len())
+        .max()
+        .unwrap_or(0);
+        if !matches!(&self.shift, Some((s, n, _)) if *s == spans && *n == n_max) {
+            let p = crate::window::shift_matrix(n_max, self.length_m, delta);
+            self.shift = Some((spans, n_max, p));
+        }
+        let p = &self.shift.as_ref().expect("shift matrix just built").2;
+        let tmp = &mut self.shift_tmp;
+        tmp.resize(n_max, 0.0);
+        let ns = lay.n_sleepers;
+        for field in fields.iter_mut() {
+            // the modes: q' = P q per family and rail
+            for rb in lay.rails.iter().take(lay.n_rails) {
+                for range in [&rb.vertical, &rb.lateral, &rb.torsion, &rb.longitudinal] {
+                    let q = &mut field[range.clone()];
+                    let n = q.len();
+                    crate::window::apply(p, n_max, q, &mut tmp[..n]);
+                    q.copy_from_slice(&tmp[..n]);
+                }
+            }
+            // sleepers and ballast blocks: block i takes block i + spans, the new ones rest
+            for range in [
+                &lay.sleeper_z,
+                &lay.sleeper_roll,
+                &lay.sleeper_y,
+                &lay.ballast[0],
+                &lay.ballast[1],
+            ] {
+                if range.len() != ns {
+                    continue;
+                }
+                let blk = &mut field[range.clone()];
+                blk.copy_within(spans.min(ns).., 0);
+                blk[ns.saturating_sub(spans)..].fill(0.0);
+            }
+        }
+        Some(delta)
     }
 
     fn add_load_accelerations(&mut self, loads: &[RailLoad], acc: &mut [f64]) {

@@ -5,8 +5,8 @@ use crate::scenario::{Flexibility, Scenario, VehicleKind};
 use crate::source::LoadedScenario;
 use polywear_common::Side;
 use polywear_dynamics::coupled::{
-    required_track_length_m, CoupledSystem, PassObserver, PassOptions, ProfileContact,
-    RailIrregularity, WheelStep, WheelSurface,
+    required_line_length_m, required_track_length_m, CoupledSystem, PassObserver, PassOptions,
+    ProfileContact, RailIrregularity, WheelStep, WheelSurface,
 };
 use polywear_evolution::{
     wheel_index, EvolutionState, PassOutcome, SpeedClassWear, WearAccumulator, WearPass,
@@ -191,6 +191,7 @@ pub fn pass_options(sc: &Scenario, channels: Vec<String>) -> PassOptions {
         wear_substeps: sc.contact.wear_substeps,
         two_point_contact: sc.contact.two_point_contact,
         rail_roll_in_geometry: sc.contact.rail_roll_in_geometry,
+        beam_window_m: sc.simulation.beam_window_m,
         normal_model: sc.contact.normal_model,
         tangential_model: sc.contact.tangential_model,
         circumference_m: sc.wheelset.circumference_m,
@@ -254,6 +255,9 @@ pub fn build_system_at(
     let options = pass_options(sc, channels);
     let length = required_track_length_m(&vehicle, &sc.track, &options)
         .map_err(|e| RunError::Input(format!("track: {e}")))?;
+    // the irregularity covers the whole line run over (the beam may move on along it)
+    let line_length = required_line_length_m(&vehicle, &sc.track, &options)
+        .map_err(|e| RunError::Input(format!("track: {e}")))?;
     let track: Box<dyn polywear_track::TrackModel> = if flex.flexible_rails() {
         Box::new(
             polywear_track::modal::ModalTrack::new(&sc.track, length)
@@ -268,14 +272,13 @@ pub fn build_system_at(
                 .map_err(|e| RunError::Input(format!("track: {e}")))?,
         )
     };
-    let irr = polywear_track::irregularity::Irregularity::generate(&sc.track, length).map_err(
-        |e| match e {
+    let irr = polywear_track::irregularity::Irregularity::generate(&sc.track, line_length)
+        .map_err(|e| match e {
             polywear_track::TrackError::File { .. } => {
                 RunError::Input(format!("track.irregularity_file: {e}"))
             }
             e => RunError::Input(format!("track: {e}")),
-        },
-    )?;
+        })?;
     let geometry = contact_geometry(loaded)?;
     let dflex = match flex {
         Flexibility::I => polywear_dynamics::coupled::Flexibility::I,
@@ -305,7 +308,7 @@ pub fn build_system_at(
             sc.track.cutoff_frequency_hz
         )));
     }
-    Ok((sys, length))
+    Ok((sys, line_length))
 }
 
 /// The irregularity seed of iteration `iteration`'s pass: the scenario's seed for the first

@@ -413,6 +413,17 @@ pub struct SimulationSection {
     /// which has weak ones below (physics.md "Low speeds"); a pass that still shows one stops
     /// with an error.
     pub step_scaling_speed_kmh: f64,
+    /// Moving modal beam (Model-II/III), m (default 10; 0 = one beam under the whole
+    /// settling and pass), 0–1e5: the distance the vehicle runs on the beam before the beam
+    /// is moved on under it by whole sleeper spacings, the rail's modal field projected on
+    /// the moved beam's modes and the sleepers' states carried over. The beam is then this
+    /// distance plus the vehicle and the end margins long (67 m for the locomotive) instead
+    /// of the whole settling and pass (115 m for the default 10 revolutions, 232 m for 40):
+    /// a pass of many revolutions costs per step what a short one does. On the smooth track
+    /// the channels agree with the whole beam's within 0.12 % rms and the wear change of an
+    /// iteration within 0.1 %, as closely as two whole beams of 115 and 120 m agree
+    /// (physics.md "Moving beam"). The irregularity is the line's either way.
+    pub beam_window_m: f64,
 }
 
 impl Default for SimulationSection {
@@ -424,6 +435,7 @@ impl Default for SimulationSection {
             vary_track_per_iteration: true,
             rail_velocity_filter_hz: 0.0,
             step_scaling_speed_kmh: 40.0,
+            beam_window_m: 10.0,
         }
     }
 }
@@ -444,6 +456,7 @@ impl SimulationSection {
             0.0,
             400.0,
         )?;
+        check_range("beam_window_m", self.beam_window_m, 0.0, 1e5)?;
         if self.record_every == 0 {
             return Err(ParamError::new("record_every", 0, ">= 1"));
         }
