@@ -46,7 +46,11 @@ pub fn run(args: &Args) -> CliResult {
             println!("  {:>3}  {:>8.2} Hz  {}", m.index, m.frequency_hz, m.name);
         }
         let t = &report.track;
-        println!("Track:");
+        if t.track_model == "lumped" {
+            println!("Track (the lumped track of Model-I, under one wheel):");
+        } else {
+            println!("Track:");
+        }
         println!("  pinned-pinned (Euler)   {:>8.1} Hz", t.pinned_pinned_hz);
         if let Some(f) = t.pinned_pinned_model_hz {
             println!("  pinned-pinned (model)   {f:>8.1} Hz");
@@ -57,6 +61,11 @@ pub fn run(args: &Args) -> CliResult {
             "  P2 (unsprung {:.0} kg on {:.3e} N/m, track mass {:.0} kg)  {:>6.1} Hz",
             t.unsprung_mass_kg, t.static_stiffness_n_per_m, t.track_mass_kg, t.p2_hz
         );
+        if let [_, f2, f3] = t.wheel_on_track_hz[..] {
+            println!(
+                "  wheel and rail on the pads against the sleeper  {f2:>6.1} Hz (the lumped track's own; then {f3:.1} Hz)"
+            );
+        }
         let v = sc.operation.speed_m_s();
         let c = sc.wheelset.circumference_m;
         println!(

@@ -41,6 +41,16 @@ pub struct TrackFrequencies {
     pub unsprung_mass_kg: f64,
     /// Equivalent track mass used for P2, kg.
     pub track_mass_kg: f64,
+    /// Which track these are: `"modal"` (Model-II/III: the modal track's frequencies, P2 on
+    /// the Winkler estimate) or `"lumped"` (Model-I: the lumped track's chain under one
+    /// wheel, P2 its lowest mode with the unsprung mass on the rail mass).
+    pub track_model: String,
+    /// The lumped track's three vertical modes with the unsprung mass on its rail mass
+    /// (unsprung + rail, sleeper, ballast block), Hz (Model-I only; empty for the modal
+    /// track). The second, the wheel and rail on the pads against the sleeper, is the lumped
+    /// track's own wheel/track resonance (about 110 Hz by default), which a continuous rail
+    /// on many sleepers does not have.
+    pub wheel_on_track_hz: Vec<f64>,
 }
 
 /// The `[wheelset]` section with a relative `modes_file` resolved against `base_dir`.
@@ -107,19 +117,42 @@ pub fn modes_in(sc: &Scenario, base_dir: &std::path::Path) -> Result<ModesReport
     let v = &sc.vehicle;
     let m_u = 0.5 * v.wheelset.mass_kg + 0.25 * v.motor.mass_kg;
     let p2 = (k_t / (m_u + m_t)).sqrt() / (2.0 * std::f64::consts::PI);
-    Ok(ModesReport {
-        wheelset,
-        track: TrackFrequencies {
-            pinned_pinned_hz: f.pinned_pinned_hz,
-            pinned_pinned_model_hz: f.pinned_pinned_model_hz,
-            rail_on_pad_hz: f.rail_on_pad_hz,
-            full_track_hz: f.full_track_hz,
-            p2_hz: p2,
-            static_stiffness_n_per_m: k_t,
-            unsprung_mass_kg: m_u,
-            track_mass_kg: m_t,
-        },
-    })
+    let mut track = TrackFrequencies {
+        pinned_pinned_hz: f.pinned_pinned_hz,
+        pinned_pinned_model_hz: f.pinned_pinned_model_hz,
+        rail_on_pad_hz: f.rail_on_pad_hz,
+        full_track_hz: f.full_track_hz,
+        p2_hz: p2,
+        static_stiffness_n_per_m: k_t,
+        unsprung_mass_kg: m_u,
+        track_mass_kg: m_t,
+        track_model: "modal".into(),
+        wheel_on_track_hz: Vec::new(),
+    };
+    if sc.model.flexibility == crate::scenario::Flexibility::I {
+        // Model-I runs on the lumped track: its chain under one wheel, with the unsprung
+        // mass on the rail mass
+        let lt = polywear_track::lumped::LumpedTrack::new(t, &[polywear_common::Side::Left])
+            .map_err(|e| RunError::Input(format!("track: {e}")))?;
+        let lf = lt.characteristic_frequencies();
+        let e = lt.equivalent();
+        let with_wheel = polywear_track::winkler::chain_frequencies_hz(
+            [m_u + e.rail_mass_kg, e.sleeper_mass_kg, e.ballast_mass_kg],
+            [
+                e.pad_stiffness_n_per_m,
+                e.ballast_stiffness_n_per_m,
+                e.subgrade_stiffness_n_per_m,
+            ],
+        );
+        track.pinned_pinned_model_hz = None;
+        track.full_track_hz = lf.full_track_hz;
+        track.p2_hz = with_wheel[0];
+        track.static_stiffness_n_per_m = e.static_stiffness_n_per_m;
+        track.track_mass_kg = e.rail_mass_kg;
+        track.track_model = "lumped".into();
+        track.wheel_on_track_hz = with_wheel.to_vec();
+    }
+    Ok(ModesReport { wheelset, track })
 }
 
 #[cfg(test)]
@@ -150,5 +183,66 @@ mod tests {
             "{:?}",
             r.track
         );
+    }
+
+    /// Model-I reports its lumped track: the unsprung mass on the lumped chain (rail,
+    /// sleeper, ballast block under one wheel). Its lowest mode is the lumped track's P2 and
+    /// must be the modal track's Winkler P2 within 5 %: the lumped track takes the modal
+    /// track's static stiffness under a wheel (1.232e8 against the Winkler 1.151e8 N/m,
+    /// 7 % stiffer, and a lighter track mass, together +2.6 %: 35.1 against 34.2 Hz). Its
+    /// second, the wheel and rail on the pads against the sleeper (109.7 Hz), lies in
+    /// 80–130 Hz: the resonance behind Model-I's larger vertical force there (seed Figure 8,
+    /// seed-figures.md). Each frequency is checked as a root of det(K − ω²M) of the chain
+    /// built here from the equivalent parameters (relative to the product of the diagonal).
+    #[test]
+    fn model_i_reports_the_lumped_track_with_the_wheel_on_it() {
+        let modal = modes(&Scenario::default()).unwrap().track;
+        let mut sc = Scenario::default();
+        sc.model.flexibility = crate::scenario::Flexibility::I;
+        let lumped = modes(&sc).unwrap().track;
+        assert_eq!(modal.track_model, "modal");
+        assert!(modal.wheel_on_track_hz.is_empty());
+        assert_eq!(lumped.track_model, "lumped");
+        let f = &lumped.wheel_on_track_hz;
+        assert_eq!(f.len(), 3);
+        assert!(f[0] < f[1] && f[1] < f[2], "{f:?}");
+        assert_eq!(lumped.p2_hz, f[0]);
+        let rel = (lumped.p2_hz - modal.p2_hz).abs() / modal.p2_hz;
+        assert!(
+            rel < 0.05,
+            "lumped P2 {} against {}",
+            lumped.p2_hz,
+            modal.p2_hz
+        );
+        assert!(f[1] > 80.0 && f[1] < 130.0, "{f:?}");
+        let e =
+            *polywear_track::lumped::LumpedTrack::new(&sc.track, &[polywear_common::Side::Left])
+                .unwrap()
+                .equivalent();
+        let m = [
+            lumped.unsprung_mass_kg + e.rail_mass_kg,
+            e.sleeper_mass_kg,
+            e.ballast_mass_kg,
+        ];
+        let k = [
+            e.pad_stiffness_n_per_m,
+            e.ballast_stiffness_n_per_m,
+            e.subgrade_stiffness_n_per_m,
+        ];
+        for &fi in f {
+            let w2 = (2.0 * std::f64::consts::PI * fi).powi(2);
+            let a = [
+                k[0] - w2 * m[0],
+                k[0] + k[1] - w2 * m[1],
+                k[1] + k[2] - w2 * m[2],
+            ];
+            // tridiagonal determinant with off-diagonals −k0, −k1
+            let det = a[0] * (a[1] * a[2] - k[1] * k[1]) - k[0] * k[0] * a[2];
+            let scale = (k[0] + k[1]) * (k[0] + k[1] + k[2]) * (k[0] + k[1] + k[2]);
+            assert!(
+                det.abs() < 1e-9 * scale,
+                "{fi} Hz: det {det:e} of {scale:e}"
+            );
+        }
     }
 }
