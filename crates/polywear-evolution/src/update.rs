@@ -22,7 +22,9 @@ pub struct EvolutionParams {
     /// the coherence split the default pass underestimates the flat-driven growth per
     /// iteration about 2–2.6× against 160 revolutions (measured on the main job before
     /// session 10's geometry; the wear scatters more since, seed-figures.md); use ≥ 40 for
-    /// absolute growth rates (physics.md, "Scaling a short pass").
+    /// absolute growth rates (physics.md, "Scaling a short pass"). With the moving beam
+    /// (`simulation.beam_window_m`, default) a pass's cost grows in proportion to its
+    /// revolutions (Model-III: 0.93 simulated s per CPU s at 10 revolutions, 0.87 at 40).
     pub pass_revolutions: u32,
     /// Distance run before the wear is recorded, so that the start-up transient has decayed, m
     /// (default 15 m), 0 ..= 10000. The settling runs with an artificial mass-proportional
