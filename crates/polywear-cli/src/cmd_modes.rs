@@ -51,7 +51,14 @@ pub fn run(args: &Args) -> CliResult {
         } else {
             println!("Track:");
         }
-        println!("  pinned-pinned (Euler)   {:>8.1} Hz", t.pinned_pinned_hz);
+        if t.track_model == "lumped" {
+            println!(
+                "  pinned-pinned (Euler)   {:>8.1} Hz  (a continuous rail's; the lumped track has none)",
+                t.pinned_pinned_hz
+            );
+        } else {
+            println!("  pinned-pinned (Euler)   {:>8.1} Hz", t.pinned_pinned_hz);
+        }
         if let Some(f) = t.pinned_pinned_model_hz {
             println!("  pinned-pinned (model)   {f:>8.1} Hz");
         }

@@ -20,6 +20,10 @@ const SHORT: &[&str] = &[
     "output.plots=false",
     "--set",
     "track.irregularity_class=5",
+    // a moving beam that moves within the short pass (7.9 m: twice), so that the resume
+    // and reproducibility checks cover the move
+    "--set",
+    "simulation.beam_window_m=3",
 ];
 
 fn read(p: &Path) -> String {

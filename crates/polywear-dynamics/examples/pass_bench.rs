@@ -68,6 +68,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         };
         let opts = PassOptions {
             revolutions: 4,
+            // the scenario's default moving beam (no effect on Model-I's lumped track)
+            beam_window_m: 10.0,
             ..PassOptions::default()
         };
         let track: Box<dyn TrackModel> = match flex {
@@ -118,6 +120,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let v = VehicleModel::flexible(&loco, &wsp, &modes)?;
         let opts = PassOptions {
             revolutions: 2,
+            beam_window_m: 10.0,
             normal_model: nm,
             tangential_model: tm,
             ..PassOptions::default()

@@ -915,9 +915,6 @@ pub struct CoupledSystem {
     /// Position on the line of the beam's origin (moved on by a moving beam), m: the
     /// irregularity is read at beam position + this.
     beam_offset_m: f64,
-    /// The track has no beam to move (the lumped track): skip the check for the rest of
-    /// the pass.
-    beam_fixed: bool,
     t_offset_s: f64,
     settling: bool,
     compute_wear: bool,
@@ -1024,7 +1021,6 @@ impl CoupledSystem {
             speed_m_s: options.speed_kmh / 3.6,
             x0_m: options.start_x_m,
             beam_offset_m: 0.0,
-            beam_fixed: false,
             t_offset_s: 0.0,
             settling: false,
             compute_wear: true,
@@ -2058,7 +2054,6 @@ impl CoupledSystem {
         // iterations began beyond the stretch of track built for the pass.
         self.x0_m = opt.start_x_m;
         self.beam_offset_m = 0.0;
-        self.beam_fixed = false;
         self.t_offset_s = 0.0;
         self.rail_vy_filtered.iter_mut().for_each(|v| *v = 0.0);
         self.rail_vx_filtered.iter_mut().for_each(|v| *v = 0.0);
@@ -2332,7 +2327,7 @@ impl CoupledSystem {
     /// position from one step to the next.
     fn move_beam_on(&mut self, integ: &mut ZhaiIntegrator) {
         let w = self.options.beam_window_m;
-        if w <= 0.0 || self.beam_fixed {
+        if w <= 0.0 || !self.track.has_beam() {
             return;
         }
         let run = self.x0_m + self.speed_m_s * integ.time_s() - self.options.start_x_m;
@@ -2342,13 +2337,17 @@ impl CoupledSystem {
         let nv = self.n_vehicle();
         let [x, v, a, ap] = integ.fields_mut();
         let mut fields = [&mut x[nv..], &mut v[nv..], &mut a[nv..], &mut ap[nv..]];
-        match self.track.shift_beam(run, &mut fields) {
-            Some(moved) => {
-                self.x0_m -= moved;
-                self.beam_offset_m += moved;
+        if let Some(moved) = self.track.shift_beam(run, &mut fields) {
+            self.x0_m -= moved;
+            self.beam_offset_m += moved;
+            // the beam positions kept from the step just taken (read by the channels after
+            // the step, before the next evaluation refreshes them) move with the beam
+            for l in self.creep_links.iter_mut() {
+                l.x_m -= moved;
             }
-            // a run of at least one spacing that does not move: no beam to move
-            None => self.beam_fixed = run >= 2.0 * w.max(1.0),
+            for l in self.loads.iter_mut() {
+                l.x_m -= moved;
+            }
         }
     }
 
@@ -2408,9 +2407,12 @@ pub fn required_track_length_m(
     track: &polywear_track::TrackParams,
     options: &PassOptions,
 ) -> Result<f64, ParamError> {
+    // a move comes at the first step with at least the window run and takes whole
+    // spacings: the vehicle runs up to max(window, one spacing) plus one step's travel
     let w = options.beam_window_m;
-    let on_beam = if w > 0.0 && w < options.distance_m() {
-        w
+    let window = w.max(track.sleeper_spacing_m) + options.speed_kmh / 3.6 * options.time_step_s;
+    let on_beam = if w > 0.0 && window < options.distance_m() {
+        window
     } else {
         options.distance_m()
     };
@@ -2425,6 +2427,15 @@ pub fn required_line_length_m(
     track: &polywear_track::TrackParams,
     options: &PassOptions,
 ) -> Result<f64, ParamError> {
+    if options.beam_window_m > 0.0 && track.track_length_m.is_some() {
+        // an explicit beam length is the moving beam's, checked against the window
+        // (`required_track_length_m`); the line is the whole pass's all the same
+        let line = polywear_track::TrackParams {
+            track_length_m: None,
+            ..track.clone()
+        };
+        return track_length_for(vehicle, &line, options, options.distance_m());
+    }
     track_length_for(vehicle, track, options, options.distance_m())
 }
 

@@ -291,6 +291,13 @@ pub trait TrackModel: Send {
         None
     }
 
+    /// True when the model is a beam that [`TrackModel::shift_beam`] can move on (the modal
+    /// track); false for a track that travels with its wheels (the lumped track). Default
+    /// false.
+    fn has_beam(&self) -> bool {
+        false
+    }
+
     /// Highest natural frequency of the model, Hz (sets the stable time step).
     fn highest_frequency_hz(&self) -> f64;
 

@@ -1187,6 +1187,10 @@ impl TrackModel for ModalTrack {
         self.add_load_accelerations(loads, acc);
     }
 
+    fn has_beam(&self) -> bool {
+        true
+    }
+
     fn shift_beam(&mut self, max_shift_m: f64, fields: &mut [&mut [f64]]) -> Option<f64> {
         let lay = &self.layout;
         if max_shift_m.is_nan() || max_shift_m <= 0.0 {

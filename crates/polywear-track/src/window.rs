@@ -16,9 +16,12 @@
 //! The carried-over field is exact where it lies in the span of the modes, and it does when
 //! the field vanishes at the dropped stretch `[0, Δ]` (the beam behind the rear wheelset,
 //! more than the end margin away from any load): the projection then loses only what the
-//! kink of a non-zero `w(Δ)` would add above the modal cut-off. Displacements, velocities
-//! and accelerations (the integrator's current and previous) are carried by the same linear
-//! map, so Zhai's integrator continues without a restart.
+//! kink of a non-zero `w(Δ)` would add above the modal cut-off, and the modal truncation's
+//! own ringing (a point load's field truncated at the cut-off rings along the whole beam at
+//! the top modes' wavelength; the move re-expands it). Displacements, velocities and
+//! accelerations (the integrator's current and previous) are carried by the same linear
+//! map, so Zhai's integrator continues without a restart; for the accelerations, whose
+//! ringing is larger relative to the field, the carry-over is approximate.
 //!
 //! ```
 //! use polywear_track::window::shift_matrix;

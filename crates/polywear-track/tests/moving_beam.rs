@@ -41,7 +41,8 @@ fn static_state(track: &mut ModalTrack, loads: &[RailLoad]) -> Vec<f64> {
 /// which weights them by ω², it shows as 2e-2, against 2e-12 for the solver's own solution).
 /// As a field the difference is 8.6e-8 m, 8.7e-5 of the largest deflection and below the
 /// truncation's own ringing. Asserted: below that ringing (measured here, 3.2e-7 m) and
-/// below 2e-4 of the largest deflection.
+/// below 2e-4 of the largest deflection; the sleepers and ballast blocks within 1e-3 of
+/// their largest value.
 #[test]
 fn a_moved_static_state_is_the_static_state_of_the_moved_loads() {
     let p = TrackParams::default();
@@ -86,6 +87,26 @@ fn a_moved_static_state_is_the_static_state_of_the_moved_loads() {
         "worst {worst:e} against the ringing {ringing:e}"
     );
     assert!(worst < 2e-4 * scale, "worst {worst:e} of {scale:e}");
+    // the sleepers and ballast blocks (vertical, roll, lateral; both rails' blocks): block i
+    // takes block i + 10. Measured 0.7–4.4e-4 of the largest value (the same truncation
+    // ringing, through the pads); a carry-over one sleeper off would give 0.37 of it
+    let lay = track.layout();
+    for (name, r) in [
+        ("sleeper_z", lay.sleeper_z.clone()),
+        ("sleeper_roll", lay.sleeper_roll.clone()),
+        ("sleeper_y", lay.sleeper_y.clone()),
+        ("ballast left", lay.ballast[0].clone()),
+        ("ballast right", lay.ballast[1].clone()),
+    ] {
+        let big = want[r.clone()].iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        let off = moved[r.clone()]
+            .iter()
+            .zip(&want[r])
+            .fold(0.0_f64, |m, (a, b)| m.max((a - b).abs()));
+        println!("{name}: worst {off:.3e} of {big:.3e}");
+        assert!(big > 0.0, "{name} carries the load");
+        assert!(off < 1e-3 * big, "{name}: {off:e} of {big:e}");
+    }
 }
 
 /// Shifts that are no whole spacing, or the whole beam, leave the state alone.

@@ -145,6 +145,9 @@ pub fn modes_in(sc: &Scenario, base_dir: &std::path::Path) -> Result<ModesReport
             ],
         );
         track.pinned_pinned_model_hz = None;
+        // the lumped rail mass on its pads, the sleeper held
+        track.rail_on_pad_hz =
+            (e.pad_stiffness_n_per_m / e.rail_mass_kg).sqrt() / (2.0 * std::f64::consts::PI);
         track.full_track_hz = lf.full_track_hz;
         track.p2_hz = with_wheel[0];
         track.static_stiffness_n_per_m = e.static_stiffness_n_per_m;

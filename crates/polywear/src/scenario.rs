@@ -418,7 +418,7 @@ pub struct SimulationSection {
     /// is moved on under it by whole sleeper spacings, the rail's modal field projected on
     /// the moved beam's modes and the sleepers' states carried over. The beam is then this
     /// distance plus the vehicle and the end margins long (67 m for the locomotive) instead
-    /// of the whole settling and pass (115 m for the default 10 revolutions, 232 m for 40):
+    /// of the whole settling and pass (115 m for the default 10 revolutions, 230 m for 40):
     /// a pass of many revolutions costs per step what a short one does. On the smooth track
     /// the channels agree with the whole beam's within 0.12 % rms and the wear change of an
     /// iteration within 0.1 %, as closely as two whole beams of 115 and 120 m agree
