@@ -117,7 +117,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         if !wanted(&format!("Model-III profile {nm:?}+{tm:?}")) {
             continue;
         }
-        let v = VehicleModel::flexible(&loco, &wsp, &modes)?;
         let opts = PassOptions {
             revolutions: 2,
             beam_window_m: 10.0,
@@ -125,27 +124,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             tangential_model: tm,
             ..PassOptions::default()
         };
-        let track = Box::new(ModalTrack::new(
-            &tp,
-            required_track_length_m(&v, &tp, &opts)?,
-        )?);
-        let geom = Box::new(polywear_dynamics::coupled::ProfileContact::new(
-            table.clone(),
-            2.06e11,
-            0.28,
-        )?);
-        let mut sys = CoupledSystem::new(
-            Flexibility::III,
-            v,
-            track,
-            geom,
-            Box::new(SmoothTrack),
-            opts,
-        )?;
-        let c0 = cpu_s();
-        let s = sys.run_pass(&surfaces, &mut Null)?;
-        let cpu = cpu_s() - c0;
-        let total = s.simulated_s + sys_settle();
+        let (total, cpu, s, _) = profile_model_iii_pass(&loco, &wsp, &modes, &tp, &table, opts)?;
         println!(
             "Model-III profile {nm:?}+{tm:?}: {:.2} simulated s per CPU s ({:.2} per wall s)",
             total / cpu,
@@ -159,31 +138,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         if !wanted(&label) {
             continue;
         }
-        let v = VehicleModel::flexible(&loco, &wsp, &modes)?;
         let opts = PassOptions {
             revolutions: revs,
             beam_window_m: window,
             ..PassOptions::default()
         };
-        let length = required_track_length_m(&v, &tp, &opts)?;
-        let track = Box::new(ModalTrack::new(&tp, length)?);
-        let geom = Box::new(polywear_dynamics::coupled::ProfileContact::new(
-            table.clone(),
-            2.06e11,
-            0.28,
-        )?);
-        let mut sys = CoupledSystem::new(
-            Flexibility::III,
-            v,
-            track,
-            geom,
-            Box::new(SmoothTrack),
-            opts,
-        )?;
-        let c0 = cpu_s();
-        let s = sys.run_pass(&surfaces, &mut Null)?;
-        let cpu = cpu_s() - c0;
-        let total = s.simulated_s + sys_settle();
+        let (total, cpu, s, length) =
+            profile_model_iii_pass(&loco, &wsp, &modes, &tp, &table, opts)?;
         println!(
             "{label}: {:.2} simulated s per CPU s ({:.2} per wall s; beam {length:.1} m, moved {:.1} m)",
             total / cpu,
@@ -192,6 +153,43 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         );
     }
     Ok(())
+}
+
+/// One smooth-track pass of Model-III on the profile geometry `table` under the Figure 5
+/// type polygon: (simulated s with the settling, CPU s, the summary, the beam's length).
+fn profile_model_iii_pass(
+    loco: &LocomotiveParams,
+    wsp: &WheelsetParams,
+    modes: &polywear_vehicle::ModalSet,
+    tp: &TrackParams,
+    table: &polywear_contact::geometry::ContactGeometryTable,
+    opts: PassOptions,
+) -> Result<(f64, f64, polywear_dynamics::coupled::PassSummary, f64), Box<dyn std::error::Error>> {
+    let wheel = HarmonicWheel {
+        circumference_m: 3.927,
+        harmonics: (17..=24).map(|n| (n, 10e-6, 0.3 * n as f64)).collect(),
+    };
+    let surfaces: [&dyn WheelSurface; 1] = [&wheel];
+    let v = VehicleModel::flexible(loco, wsp, modes)?;
+    let length = required_track_length_m(&v, tp, &opts)?;
+    let track = Box::new(ModalTrack::new(tp, length)?);
+    let geom = Box::new(polywear_dynamics::coupled::ProfileContact::new(
+        table.clone(),
+        2.06e11,
+        0.28,
+    )?);
+    let mut sys = CoupledSystem::new(
+        Flexibility::III,
+        v,
+        track,
+        geom,
+        Box::new(SmoothTrack),
+        opts,
+    )?;
+    let c0 = cpu_s();
+    let s = sys.run_pass(&surfaces, &mut Null)?;
+    let cpu = cpu_s() - c0;
+    Ok((s.simulated_s + sys_settle(), cpu, s, length))
 }
 
 /// User + system CPU time of this process, s (Linux /proc; 0 elsewhere).

@@ -7,10 +7,9 @@
 
 mod common;
 use polywear_dynamics::coupled::{
-    required_line_length_m, required_track_length_m, ChannelRecorder, CoupledSystem, Flexibility,
-    PassOptions, SmoothTrack, WheelSurface,
+    required_line_length_m, ChannelRecorder, PassOptions, WheelSurface,
 };
-use polywear_track::{modal::ModalTrack, TrackParams};
+use polywear_track::TrackParams;
 use polywear_vehicle::{LocomotiveParams, VehicleModel, WheelsetParams};
 
 const CHANNELS: [&str; 7] = [
@@ -26,11 +25,6 @@ const CHANNELS: [&str; 7] = [
 /// The channels of a pass, the beam's length and the distance the beam was moved; the beam
 /// of `required_track_length_m`, or of `beam_length_m` when given.
 fn pass(beam_window_m: f64, beam_length_m: Option<f64>) -> (Vec<Vec<f64>>, f64, f64) {
-    let v = VehicleModel::rigid(&LocomotiveParams::default(), &WheelsetParams::default()).unwrap();
-    let tp = TrackParams {
-        irregularity_class: 0,
-        ..TrackParams::default()
-    };
     let opts = PassOptions {
         speed_kmh: 75.0,
         revolutions: 2,
@@ -38,11 +32,7 @@ fn pass(beam_window_m: f64, beam_length_m: Option<f64>) -> (Vec<Vec<f64>>, f64, 
         beam_window_m,
         ..PassOptions::default()
     };
-    let length = beam_length_m.unwrap_or_else(|| required_track_length_m(&v, &tp, &opts).unwrap());
-    let track = Box::new(ModalTrack::new(&tp, length).unwrap());
-    let geom = Box::new(common::s1002_chn60(&tp));
-    let mut sys =
-        CoupledSystem::new(Flexibility::II, v, track, geom, Box::new(SmoothTrack), opts).unwrap();
+    let (mut sys, length) = common::smooth_model_ii(opts, beam_length_m);
     let wheel = common::figure5_wheel();
     let surfaces: [&dyn WheelSurface; 1] = [&wheel];
     let mut rec = ChannelRecorder::default();

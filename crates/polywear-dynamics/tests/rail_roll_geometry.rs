@@ -8,20 +8,10 @@
 //! rails' mean). Asserted: more than twice as large with it (measured 2.7×).
 
 mod common;
-use polywear_dynamics::coupled::{
-    required_track_length_m, ChannelRecorder, CoupledSystem, Flexibility, PassOptions, SmoothTrack,
-    WheelSurface,
-};
-use polywear_track::{modal::ModalTrack, TrackParams};
-use polywear_vehicle::{LocomotiveParams, VehicleModel, WheelsetParams};
+use polywear_dynamics::coupled::{ChannelRecorder, PassOptions, WheelSurface};
 
 /// Standard deviation of the contact angle of wheel 1l over the last two thirds of a pass.
 fn contact_angle_sd(rail_roll_in_geometry: bool) -> f64 {
-    let v = VehicleModel::rigid(&LocomotiveParams::default(), &WheelsetParams::default()).unwrap();
-    let tp = TrackParams {
-        irregularity_class: 0,
-        ..TrackParams::default()
-    };
     let opts = PassOptions {
         speed_kmh: 75.0,
         revolutions: 2,
@@ -29,11 +19,7 @@ fn contact_angle_sd(rail_roll_in_geometry: bool) -> f64 {
         rail_roll_in_geometry,
         ..PassOptions::default()
     };
-    let track =
-        Box::new(ModalTrack::new(&tp, required_track_length_m(&v, &tp, &opts).unwrap()).unwrap());
-    let geom = Box::new(common::s1002_chn60(&tp));
-    let mut sys =
-        CoupledSystem::new(Flexibility::II, v, track, geom, Box::new(SmoothTrack), opts).unwrap();
+    let (mut sys, _) = common::smooth_model_ii(opts, None);
     let wheel = common::figure5_wheel();
     let surfaces: [&dyn WheelSurface; 1] = [&wheel];
     let mut rec = ChannelRecorder::default();

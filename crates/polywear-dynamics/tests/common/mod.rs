@@ -2,8 +2,12 @@
 
 use polywear_contact::geometry::{ContactGeometryTable, WheelsetSetup};
 use polywear_contact::profile::Profile;
-use polywear_dynamics::coupled::{HarmonicWheel, ProfileContact};
-use polywear_track::TrackParams;
+use polywear_dynamics::coupled::{
+    required_track_length_m, CoupledSystem, Flexibility, HarmonicWheel, PassOptions,
+    ProfileContact, SmoothTrack,
+};
+use polywear_track::{modal::ModalTrack, TrackParams};
+use polywear_vehicle::{LocomotiveParams, VehicleModel, WheelsetParams};
 
 /// The scenario's default contact geometry: S1002 on a 1.25 m wheel against CHN60, with the
 /// gauge and rail cant of `tp`.
@@ -40,4 +44,22 @@ pub fn figure5_wheel() -> HarmonicWheel {
             })
             .collect(),
     }
+}
+
+/// Model-II (rigid wheelsets, modal rails) of the default locomotive on the smooth track
+/// with [`s1002_chn60`], on a beam of `beam_length_m` or, without one, the beam
+/// `required_track_length_m` gives for `opts`; returns the system and the beam's length.
+#[allow(dead_code)]
+pub fn smooth_model_ii(opts: PassOptions, beam_length_m: Option<f64>) -> (CoupledSystem, f64) {
+    let v = VehicleModel::rigid(&LocomotiveParams::default(), &WheelsetParams::default()).unwrap();
+    let tp = TrackParams {
+        irregularity_class: 0,
+        ..TrackParams::default()
+    };
+    let length = beam_length_m.unwrap_or_else(|| required_track_length_m(&v, &tp, &opts).unwrap());
+    let track = Box::new(ModalTrack::new(&tp, length).unwrap());
+    let geom = Box::new(s1002_chn60(&tp));
+    let sys =
+        CoupledSystem::new(Flexibility::II, v, track, geom, Box::new(SmoothTrack), opts).unwrap();
+    (sys, length)
 }
