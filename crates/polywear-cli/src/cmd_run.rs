@@ -83,6 +83,9 @@ pub struct RunWriter {
     pass_wall_s: f64,
     pass_sim_s: f64,
     bar: Option<indicatif::ProgressBar>,
+    /// `evolution.coherence_threshold > 0`: every wheel's update should have its coherence
+    /// split (a wheel without one had all its wheel-locked wear scaled by k).
+    split_expected: bool,
 }
 
 impl RunWriter {
@@ -187,6 +190,22 @@ impl EvolutionObserver<PassRecord> for RunWriter {
                 "iteration {}: the change per iteration was bounded (evolution.max_change_*)",
                 state.iteration
             ));
+        }
+        if self.split_expected {
+            let without: Vec<String> = report
+                .wheels
+                .iter()
+                .enumerate()
+                .filter(|(_, w)| w.revolution_samples == 0)
+                .map(|(i, _)| polywear_evolution::wheel_name(i))
+                .collect();
+            if !without.is_empty() {
+                self.manifest.warnings.push(format!(
+                    "iteration {}: no coherence split for wheel(s) {}: fewer than two complete revolutions were measured (or the paired passes' revolution counts differed), so all their wheel-locked wear was scaled by k (Eq. 10 as written) and the revolution-to-revolution scatter with it; set evolution.pass_revolutions >= 2 (physics.md \"Scaling a short pass\")",
+                    state.iteration,
+                    without.join(", ")
+                ));
+            }
         }
         let it = state.iteration;
         self.manifest.warnings.extend(
@@ -322,6 +341,7 @@ pub fn run(args: &Args) -> CliResult {
         pass_wall_s: 0.0,
         pass_sim_s: 0.0,
         bar,
+        split_expected: sc.evolution.coherence_threshold > 0.0,
     };
     if state.iteration > 0 {
         // Rebuild the evolution rows of the finished iterations from their states.

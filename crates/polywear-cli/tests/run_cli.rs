@@ -62,6 +62,14 @@ fn run_writes_every_contract_file_and_a_killed_run_resumes_to_the_same_bits() {
     }
     assert_eq!(m["status"], "complete");
     assert_eq!(m["iterations_done"], 3);
+    // one revolution per pass: no coherence split, and the run says so (once per iteration)
+    let no_split = m["warnings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|w| w.as_str().unwrap_or("").contains("no coherence split"))
+        .count();
+    assert_eq!(no_split, 3, "{}", m["warnings"]);
     // `polywear report` (the run itself wrote no plots) shows the wear update per iteration
     pw().args(["report", full.to_str().unwrap()])
         .assert()
