@@ -11,7 +11,7 @@ pub struct Args {
     /// Print JSON: `{"wheelset": [{"index", "frequency_hz", "name"}...], "track": {...}}`.
     #[arg(long)]
     pub json: bool,
-    /// Write the wheelset's modes in the modal file format (CONTRACT.md) to FILE.
+    /// Write the wheelset's modes in the modal file format (docs/guide/modal-files.md) to FILE.
     #[arg(long, value_name = "FILE")]
     pub export_modes: Option<std::path::PathBuf>,
     /// Override a scenario key (repeatable).
@@ -76,10 +76,20 @@ pub fn run(args: &Args) -> CliResult {
         let v = sc.operation.speed_m_s();
         let c = sc.wheelset.circumference_m;
         println!(
-            "Polygon orders whose passing frequency n·v/C meets a wheelset mode at {} km/h:",
-            sc.operation.speed_kmh
+            "Polygon orders whose passing frequency n·v/C meets a wheelset mode at {} km/h (orders up to output.max_order = {}):",
+            sc.operation.speed_kmh, sc.output.max_order
         );
-        for m in report.wheelset.iter().take(6) {
+        if !sc.model.flexibility.flexible_wheelset() {
+            println!(
+                "  (model.flexibility = {:?}: the rigid wheelset of this model has none of these modes)",
+                sc.model.flexibility
+            );
+        }
+        for m in report
+            .wheelset
+            .iter()
+            .filter(|m| m.frequency_hz * c / v <= sc.output.max_order as f64)
+        {
             println!(
                 "  {:>8.2} Hz  ↔  order {:.1}",
                 m.frequency_hz,

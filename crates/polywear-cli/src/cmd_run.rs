@@ -284,6 +284,12 @@ pub fn run(args: &Args) -> CliResult {
         }
     } else {
         if out.join("iterations").exists() {
+            // a fresh run replaces an earlier one in the same folder: say so (`--resume`
+            // continues it instead)
+            eprintln!(
+                "note: {} held a run; starting afresh replaces it (use --resume to continue it, or --out for another folder)",
+                out.display()
+            );
             std::fs::remove_dir_all(out.join("iterations"))
                 .map_err(|e| CliError::compute(format!("cannot clear {}: {e}", out.display())))?;
         }

@@ -70,6 +70,13 @@ fn dispatch(cli: &Cli) -> CliResult {
 }
 
 fn main() {
+    // Rust ignores SIGPIPE, so a print to a closed pipe (`polywear modes | head -3`) would
+    // panic; with the default action the process ends quietly, as a Unix tool does
+    #[cfg(unix)]
+    // SAFETY: called first in main, before any thread exists; SIG_DFL is a valid handler.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
     let cli = match Cli::try_parse() {
         Ok(c) => c,
         Err(e) => {

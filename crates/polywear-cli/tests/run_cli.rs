@@ -509,3 +509,29 @@ fn run_prints_its_warnings_and_names_the_fix_for_unbalanced_traction() {
         }
     }
 }
+
+/// Output into a closed pipe (`polywear preset list | true`) ends the process quietly (by
+/// SIGPIPE on Unix, as a Unix tool does), never with a panic (exit 101, "failed printing to
+/// stdout"). The reader is closed before the program writes; should it write first, the
+/// lines go into the pipe's buffer and it exits 0, which passes too.
+#[test]
+fn output_into_a_closed_pipe_does_not_panic() {
+    use std::process::Stdio;
+    let bin = assert_cmd::cargo::cargo_bin("polywear");
+    for args in [
+        &["preset", "list"][..],
+        &["modes", "paper-flat-model-iii"][..],
+    ] {
+        let mut child = std::process::Command::new(&bin)
+            .args(args)
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        drop(child.stdout.take());
+        let out = child.wait_with_output().unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+        assert_ne!(out.status.code(), Some(101), "{args:?}: {err}");
+    }
+}

@@ -1116,7 +1116,7 @@ impl CoupledSystem {
                 DynamicsError::Param(ParamError::new(
                     "output.channels",
                     name,
-                    "a channel of CONTRACT.md (e.g. normal_force_1l, wheelset_accel_z_1, modal_coord_1_2) or \"all\"",
+                    "a channel of docs/CONTRACT.md or docs/guide/README.md \"Channels\" (e.g. normal_force_1l, wheelset_accel_z_1, modal_coord_1_2) or \"all\"",
                 ))
             };
             let parse_ws = |s: &str| -> Option<(usize, Option<Side>)> {

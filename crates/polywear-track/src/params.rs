@@ -202,9 +202,11 @@ pub struct TrackParams {
     /// 5e-5 s step, the seed's Model-III flat case changes its per-iteration wear in orders
     /// 16–25 by 1.7 % (physics.md "Time step and convergence").
     pub cutoff_frequency_hz: f64,
-    /// Track (beam) length, m: rounded up to a whole number of sleeper spacings. Default:
-    /// none, computed from the vehicle length and the simulated distance
-    /// ([`TrackParams::track_length_m`]).
+    /// Track (beam) length, m: rounded up to a whole number of sleeper spacings, and raised
+    /// to hold the vehicle's start position, the distance run on the beam and the end margin
+    /// if shorter. Default: none, computed from the vehicle length and the distance run on
+    /// the beam ([`TrackParams::track_length_m`]): the settling and pass, or
+    /// `simulation.beam_window_m` with the moving beam.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub track_length_m: Option<f64>,
     /// Margin left free at each end of the beam beyond the vehicle, m (≥ 0). Default 20.

@@ -422,7 +422,12 @@ pub struct SimulationSection {
     /// a pass of many revolutions costs per step what a short one does. On the smooth track
     /// the channels agree with the whole beam's within 0.12 % rms and the wear change of an
     /// iteration within 0.1 %, as closely as two whole beams of 115 and 120 m agree
-    /// (physics.md "Moving beam"). The irregularity is the line's either way.
+    /// (physics.md "Moving beam"). On a rough track (FRA class 5) a pass is sensitive to
+    /// any change, the beam's length included: one iteration's wear change moved 8–48 %
+    /// against the whole beam, and 12–38 % for a whole beam of 130 m instead of 115 m. A
+    /// window at least the settling and pass distance never moves (the beam then covers
+    /// it, as with 0); below one sleeper spacing it acts as one spacing. The irregularity
+    /// is the line's either way.
     pub beam_window_m: f64,
 }
 
