@@ -80,9 +80,40 @@ pub fn closest<'a>(word: &str, candidates: impl IntoIterator<Item = &'a str>) ->
         .map(|(_, c)| c)
 }
 
+/// Every candidate at the smallest edit distance from `word` (ties all listed, in the
+/// candidates' order), within the same limit as [`closest`].
+pub fn closest_all<'a>(word: &str, candidates: impl IntoIterator<Item = &'a str>) -> Vec<&'a str> {
+    let scored: Vec<(usize, &str)> = candidates
+        .into_iter()
+        .map(|c| (edit_distance(word, c), c))
+        .filter(|(d, c)| *d <= (c.len().max(word.len()) / 2).max(2))
+        .collect();
+    let best = scored.iter().map(|(d, _)| *d).min();
+    scored
+        .into_iter()
+        .filter(|(d, _)| Some(*d) == best)
+        .map(|(_, c)| c)
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+    #[test]
+    fn suggestions_list_every_tie() {
+        assert_eq!(
+            closest_all(
+                "paper-flat-modeliii",
+                [
+                    "paper-flat-model-i",
+                    "paper-flat-model-ii",
+                    "paper-flat-model-iii"
+                ]
+            ),
+            vec!["paper-flat-model-ii", "paper-flat-model-iii"]
+        );
+        assert!(closest_all("zzzzzzzz", ["speed_kmh", "friction"]).is_empty());
+    }
     #[test]
     fn suggestions() {
         assert_eq!(edit_distance("kitten", "sitting"), 3);

@@ -293,7 +293,7 @@ pub fn build_system_at(
         Box::new(Irregularity(irr)),
         options,
     )
-    .map_err(|e| RunError::Input(e.to_string()))?;
+    .map_err(|e| RunError::Input(format!("{}: {e}", loaded.origin.label())))?;
     // a step too large for the modes kept is bad input (exit 2), found before any pass
     let f_max = sys.highest_frequency_hz();
     if let Err(polywear_dynamics::DynamicsError::TimeStep {
@@ -664,7 +664,17 @@ pub fn initial_state(loaded: &LoadedScenario) -> Result<EvolutionState, RunError
     let polys = sc
         .wheel
         .build(4, sc.wheelset.circumference_m, &mut read)
-        .map_err(|e| RunError::Input(format!("wheel: {e}")))?;
+        .map_err(|e| {
+            RunError::Input(format!(
+                "{}: [wheel] (a `path` is relative to the scenario's folder `{}`): {e}",
+                loaded.origin.label(),
+                if base.as_os_str().is_empty() {
+                    std::path::Path::new(".").display()
+                } else {
+                    base.display()
+                }
+            ))
+        })?;
     Ok(EvolutionState::initial(polys))
 }
 

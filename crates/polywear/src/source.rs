@@ -33,13 +33,23 @@ pub fn load_scenario(spec: &str, overrides: &[String]) -> Result<LoadedScenario,
         (Origin::Preset(p.name.to_string()), p.text(), ".".into())
     } else {
         let names = presets::PRESETS.iter().map(|p| p.name);
-        let mut msg = if path.extension().is_some() || spec.contains('/') {
+        let mut msg = if path.is_dir() {
+            "a folder, not a scenario file (give the TOML file itself, or a preset name)"
+                .to_string()
+        } else if path.extension().is_some() || spec.contains('/') {
             "no such file".to_string()
         } else {
             "no scenario file or preset of this name".to_string()
         };
-        if let Some(s) = crate::error::closest(spec, names) {
-            msg.push_str(&format!(" (did you mean the preset `{s}`?)"));
+        let near = crate::error::closest_all(spec, names);
+        if !near.is_empty() {
+            let list: Vec<String> = near.iter().map(|n| format!("`{n}`")).collect();
+            let what = if near.len() == 1 {
+                "the preset"
+            } else {
+                "one of the presets"
+            };
+            msg.push_str(&format!(" (did you mean {what} {}?)", list.join(", ")));
         }
         msg.push_str("; `polywear preset list` prints the presets");
         return Err(ScenarioError::new(spec, msg));
