@@ -19,10 +19,10 @@ pub struct EvolutionParams {
     pub mileage_per_iteration_km: f64,
     /// Whole wheel revolutions simulated per pass after settling, over which the wear is
     /// accumulated (default 10 ≈ 39 m, ≈ 2 s at 70 km/h (trust tag D)), 1 ..= 100000. With
-    /// the coherence split the default pass underestimates the flat-driven growth per
-    /// iteration about 2–2.6× against 160 revolutions (measured on the main job before
-    /// session 10's geometry; the wear scatters more since, seed-figures.md); use ≥ 40 for
-    /// absolute growth rates (physics.md, "Scaling a short pass"). With the moving beam
+    /// the coherence split the default pass underestimates the flat-driven growth of orders
+    /// 16–25 per iteration about 4× against 160 revolutions (session 11, the main job; 2–2.6×
+    /// before session 10's geometry); 40 revolutions come within 15 %: use ≥ 40 for absolute
+    /// growth rates (physics.md, "Scaling a short pass"). With the moving beam
     /// (`simulation.beam_window_m`, default) a pass's cost grows in proportion to its
     /// revolutions (Model-III: 0.93 simulated s per CPU s at 10 revolutions, 0.87 at 40).
     pub pass_revolutions: u32,
