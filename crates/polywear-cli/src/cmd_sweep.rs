@@ -143,22 +143,22 @@ pub fn run(args: &Args) -> CliResult {
     };
     // Check every case's scenario before running any (exit 2 on a bad one).
     for c in &all {
-        crate::scenario_io::load(&base, &overrides(c)).map_err(|e| {
-            // the case's values reach the scenario as overrides: name the sweep file and
-            // its [set] / [vary] tables instead of `--set`
-            let msg = e.to_string();
-            let msg = msg.strip_prefix("error: ").unwrap_or(&msg);
-            let msg = msg.strip_prefix("--set: ").unwrap_or(msg);
-            let vals: Vec<String> = c
-                .values
-                .iter()
-                .map(|(k, v)| format!("{k}={}", value_text(v)))
-                .collect();
-            CliError::input(format!(
-                "{label}: {} ([vary] {}; with [set]): {msg}",
-                c.id(),
-                vals.join(", ")
-            ))
+        polywear::source::load_scenario(&base, &overrides(c)).map_err(|mut e| {
+            // the case's values reach the scenario as overrides: a bad one is named by the
+            // sweep file, the case and its [vary] values instead of `--set`
+            if e.source == "--set" {
+                let vals: Vec<String> = c
+                    .values
+                    .iter()
+                    .map(|(k, v)| format!("{k}={}", value_text(v)))
+                    .collect();
+                e.source = format!(
+                    "{label}: {} ([vary] {}; with [set])",
+                    c.id(),
+                    vals.join(", ")
+                );
+            }
+            CliError::input(e.to_string())
         })?;
     }
     if args.list {

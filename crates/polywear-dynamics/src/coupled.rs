@@ -1304,12 +1304,11 @@ impl CoupledSystem {
             // irregularity and one rail's own lateral deflection never reached the
             // geometry), the rails' vertical difference as a roll, no rail roll and no
             // rotation of the frame.
-            let tilt_irr = (irr[0].0 - irr[1].0) / (2.0 * b);
-            let heads = [0, 1].map(|i| self.rail_head(&rp[i], irr[i].1));
-            let rail_roll = heads.map(|(_, torsion)| torsion + tilt_irr);
-            let rail_head_y = heads.map(|(y, _)| y);
-            let shifts = [0, 1].map(|i| xv[d + 1] - rail_head_y[i] + r0 * rail_roll[i]);
-            let rolls_rel = rail_roll.map(|r| xv[d + 3] - r);
+            let (rail_head_y, rail_roll) = self.rail_frames(&rp, &irr, b);
+            let frames = [0, 1]
+                .map(|i| in_rail_frame(xv[d + 1], xv[d + 3], rail_head_y[i], rail_roll[i], r0));
+            let shifts = frames.map(|f| f.0);
+            let rolls_rel = frames.map(|f| f.1);
             // the wheelset against the track centre (the `lateral_shift` channel)
             let shift = xv[d + 1] - 0.5 * (rail_head_y[0] + rail_head_y[1]);
             let yaw = xv[d + 5];
@@ -1729,6 +1728,24 @@ impl CoupledSystem {
         (rp.y_m - h * torsion + irr_lateral_m, torsion)
     }
 
+    /// Both rails' frames under a wheelset (see `contact_forces`): per side the rail head's
+    /// lateral position as the contact takes it ([`CoupledSystem::rail_head`], with the
+    /// irregularity's alignment) and the rail's rotation θ, the track plane's tilt by the
+    /// cross-level irregularity `(z_L − z_R)/2b` plus the rail's own roll when in the geometry.
+    fn rail_frames(
+        &self,
+        rp: &[polywear_track::RailPoint; 2],
+        irr: &[(f64, f64); 2],
+        b: f64,
+    ) -> ([f64; 2], [f64; 2]) {
+        let tilt_irr = (irr[0].0 - irr[1].0) / (2.0 * b);
+        let heads = [0, 1].map(|i| self.rail_head(&rp[i], irr[i].1));
+        (
+            heads.map(|(y, _)| y),
+            heads.map(|(_, torsion)| torsion + tilt_irr),
+        )
+    }
+
     /// Implicit rail-head creep damping (called after the track's accelerations and a first
     /// evaluation of the vehicle's under the explicit forces, before the final one). The
     /// creep force acts on the rail head as a damper `c = ∂F/∂η / V` (≈ 5e5 N s/m
@@ -2115,6 +2132,9 @@ impl CoupledSystem {
             let mut zr = [0.0; 2];
             let mut yr = [0.0; 2];
             let mut roll_r = [0.0; 2];
+            // the cross-level tilt (z_L − z_R)/2b as a sum over the sides; `rail_frames`
+            // takes the difference first (the same to round-off: kept so that a pass's bits
+            // stay those measured in seed-figures.md)
             let mut tilt = 0.0;
             for s in Side::BOTH {
                 let i = s.index();
@@ -2127,6 +2147,7 @@ impl CoupledSystem {
                 (yr[i], roll_r[i]) = self.rail_head(&rp, yi);
                 tilt += s.sign() * zi / (2.0 * b);
             }
+            let theta = roll_r.map(|r| r + tilt);
             let r0 = self.vehicle.wheelsets[w].rolling_radius_m;
             x0[d + 1] += 0.5 * (yr[0] + yr[1]) - r0 * (tilt + 0.5 * (roll_r[0] + roll_r[1]));
             x0[d + 3] += (zr[0] - zr[1]) / (2.0 * b);
@@ -2143,10 +2164,8 @@ impl CoupledSystem {
                     WheelsetPoint::wheel(s),
                     [0.0; 3],
                 );
-                let theta = roll_r[i] + tilt;
-                let cp = self
-                    .geometry
-                    .lookup(x0[d + 1] - yr[i] + r0 * theta, x0[d + 3] - theta, s);
+                let (shift_i, roll_rel) = in_rail_frame(x0[d + 1], x0[d + 3], yr[i], theta[i], r0);
+                let cp = self.geometry.lookup(shift_i, roll_rel, s);
                 let l = guess.wheel_loads_n[w][i].max(1.0);
                 let d0 =
                     (l / cp.hertz_constant_n_per_m1_5).powf(2.0 / 3.0) / cp.contact_angle_rad.cos();
@@ -2396,6 +2415,14 @@ fn relabel(e: DynamicsError, phase: &str, step0: u64, t0_s: f64) -> DynamicsErro
         },
         other => other,
     }
+}
+
+/// The geometry table's arguments for a wheel in its rail's frame: the lateral shift
+/// `y_w − y_head + r₀θ` (the table rolls the wheelset about its centre, r₀ above the rail
+/// top, and a rail's rotation θ does not move the contact like that) and the relative roll
+/// `φ_w − θ`.
+fn in_rail_frame(y_w: f64, roll_w: f64, head_y: f64, theta: f64, r0: f64) -> (f64, f64) {
+    (y_w - head_y + r0 * theta, roll_w - theta)
 }
 
 /// Length of modal beam needed for a pass with `options` of `vehicle` (first to last
